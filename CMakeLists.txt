@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(jamdem VERSION 0.1.0 LANGUAGES CXX)
+
+option(JAMDEM_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(JAMDEM_BUILD_BENCH "Build the Google Benchmark executable" ${PROJECT_IS_TOP_LEVEL})
+option(JAMDEM_NATIVE "Optimise for the build machine (-march=native)" OFF)
+option(JAMDEM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(fmt CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(ZLIB REQUIRED)
+
+# Warnings and reproducibility flags for every jamdem target. -ffp-contract=off keeps results
+# bit-identical whether or not the compiler would fuse multiply-adds.
+add_library(jamdem_flags INTERFACE)
+target_compile_options(jamdem_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -ffp-contract=off)
+if(JAMDEM_NATIVE)
+  target_compile_options(jamdem_flags INTERFACE -march=native)
+endif()
+if(JAMDEM_SANITIZE)
+  target_compile_options(jamdem_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(jamdem_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+add_subdirectory(apps/jamdem)
+
+if(JAMDEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(JAMDEM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

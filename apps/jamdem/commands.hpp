@@ -1,0 +1,11 @@
+#pragma once
+/// The subcommands of the jamdem CLI, one file each. add_*() registers a subcommand and its
+/// options; the callback runs it. Errors are thrown (InputError → exit 2).
+#include <CLI/CLI.hpp>
+
+namespace jamdem::cli {
+
+void add_regimes(CLI::App& app);
+void add_demo(CLI::App& app);
+
+}  // namespace jamdem::cli

@@ -1,0 +1,19 @@
+configure_file(jamdem/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/jamdem/version.hpp)
+
+add_library(jamdem_core
+  jamdem/contact/regime.cpp
+  jamdem/dynamics/simulation.cpp
+  jamdem/io/lammps_data.cpp
+  jamdem/io/text_file.cpp
+  jamdem/neighbor/brute_force.cpp
+  jamdem/neighbor/hgrid.cpp
+  jamdem/neighbor/verlet_list.cpp
+  jamdem/protocol/bidisperse.cpp
+  jamdem/state/initial_packing.cpp
+)
+add_library(jamdem::core ALIAS jamdem_core)
+target_include_directories(jamdem_core PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(jamdem_core PUBLIC fmt::fmt PRIVATE ZLIB::ZLIB)
+target_link_libraries(jamdem_core PUBLIC jamdem_flags)

@@ -1,0 +1,58 @@
+#pragma once
+/// Simulation: one system advanced by velocity Verlet (Swope et al. 1982) with the contact
+/// forces evaluated at the half-step velocity, as LAMMPS' fix nve does for velocity-dependent
+/// forces. One step:
+///   v += ½ dt F/m;  x += dt v;  affine scaling by exp(ε̇ dt);  update the Verlet list;
+///   F = contacts + drag (at the half-step v);  v += ½ dt F/m.
+/// It owns its particles, box, model and neighbor list; the protocol drives it through step()
+/// and reads observables. It does not decide the time step: the caller passes a checked one.
+#include <cstdint>
+
+#include "jamdem/dynamics/forces.hpp"
+#include "jamdem/neighbor/verlet_list.hpp"
+
+namespace jamdem {
+
+struct SimulationParams {
+    double time_step = 0.0;  // [s], checked by check_time_step() beforehand
+    double drag = 0.0;       // background drag γ_b [kg/s]
+    double skin = 0.0;       // Verlet skin [m]
+};
+
+class Simulation {
+public:
+    Simulation(Particles particles, PeriodicBox box, ContactModel model, SimulationParams params);
+
+    /// Advances one step under the isotropic true strain rate ε̇ = d ln L / dt [1/s]
+    /// (negative compresses).
+    void step(double strain_rate = 0.0);
+    void run(std::uint64_t steps, double strain_rate = 0.0);
+
+    const Particles& particles() const { return particles_; }
+    const PeriodicBox& box() const { return box_; }
+    const ContactModel& model() const { return model_; }
+    const SimulationParams& params() const { return params_; }
+    const ForceTotals& totals() const { return totals_; }
+    const VerletList& neighbors() const { return neighbors_; }
+    std::uint64_t step_count() const { return step_count_; }
+
+    double kinetic_energy() const;
+    /// Virial pressure (2 E_kin + W) / (3V) [Pa], with W = Σ f_ij · r_ij from the last force
+    /// evaluation (it includes the dashpot forces).
+    double pressure() const;
+    double packing_fraction() const { return solid_volume_ / box_.volume(); }
+
+private:
+    void evaluate_forces(double strain_rate);
+
+    Particles particles_;
+    PeriodicBox box_;
+    ContactModel model_;
+    SimulationParams params_;
+    VerletList neighbors_;
+    ForceTotals totals_;
+    double solid_volume_ = 0.0;
+    std::uint64_t step_count_ = 0;
+};
+
+}  // namespace jamdem

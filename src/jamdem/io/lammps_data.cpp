@@ -1,0 +1,145 @@
+#include "jamdem/io/lammps_data.hpp"
+
+#include <fmt/format.h>
+
+#include <sstream>
+#include <vector>
+
+#include "jamdem/core/error.hpp"
+#include "jamdem/io/text_file.hpp"
+
+namespace jamdem {
+
+namespace {
+
+std::string strip_comment(const std::string& line) {
+    const auto hash = line.find('#');
+    return hash == std::string::npos ? line : line.substr(0, hash);
+}
+
+bool is_blank(const std::string& s) { return s.find_first_not_of(" \t\r") == std::string::npos; }
+
+}  // namespace
+
+RandomPacking read_lammps_data(const std::string& path) {
+    std::istringstream in(read_maybe_gzipped(path));
+    auto fail = [&](std::size_t line, const std::string& what) {
+        return InputError(fmt::format("{}:{}: {}", path, line, what));
+    };
+
+    std::string line;
+    std::size_t line_no = 1;
+    std::getline(in, line);  // title line
+    std::size_t atoms = 0;
+    double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    bool have_box[3] = {false, false, false};
+    std::string section;
+    // Header: counts and box, up to the first section keyword.
+    while (std::getline(in, line)) {
+        ++line_no;
+        const std::string s = strip_comment(line);
+        if (is_blank(s)) continue;
+        std::istringstream words(s);
+        if (s.find("atoms") != std::string::npos && s.find("atom types") == std::string::npos) {
+            words >> atoms;
+        } else if (s.find("xlo xhi") != std::string::npos) {
+            words >> lo[0] >> hi[0];
+            have_box[0] = true;
+        } else if (s.find("ylo yhi") != std::string::npos) {
+            words >> lo[1] >> hi[1];
+            have_box[1] = true;
+        } else if (s.find("zlo zhi") != std::string::npos) {
+            words >> lo[2] >> hi[2];
+            have_box[2] = true;
+        } else if (s.find("xy xz yz") != std::string::npos) {
+            throw fail(line_no, "triclinic boxes are not supported");
+        } else if (std::isalpha(static_cast<unsigned char>(s[s.find_first_not_of(" \t")]))) {
+            words >> section;
+            break;
+        }
+        if (words.fail()) throw fail(line_no, "cannot read header line '" + s + "'");
+    }
+    if (atoms == 0) throw fail(line_no, "no 'N atoms' line in the header");
+    for (int a = 0; a < 3; ++a) {
+        if (!have_box[a] || !(hi[a] > lo[a])) throw fail(line_no, "missing or empty box bounds");
+    }
+
+    RandomPacking out;
+    out.box = PeriodicBox({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    std::vector<std::size_t> slot_of_id(atoms + 1, atoms);
+    bool have_atoms = false;
+    while (!section.empty()) {
+        std::string next;
+        if (section == "Atoms") {
+            if (line.find("sphere") == std::string::npos && line.find('#') != std::string::npos) {
+                throw fail(line_no, "Atoms section is not atom_style sphere");
+            }
+            std::size_t read = 0;
+            while (read < atoms && std::getline(in, line)) {
+                ++line_no;
+                const std::string s = strip_comment(line);
+                if (is_blank(s)) continue;
+                std::istringstream words(s);
+                std::size_t id = 0;
+                int type = 0;
+                double diameter = 0, density = 0, x = 0, y = 0, z = 0;
+                words >> id >> type >> diameter >> density >> x >> y >> z;
+                if (words.fail()) throw fail(line_no, "expected 'id type diameter density x y z'");
+                if (id < 1 || id > atoms || slot_of_id[id] != atoms) {
+                    throw fail(line_no, fmt::format("atom id {} is out of range or repeated", id));
+                }
+                if (type < 1 || type > 255 || !(diameter > 0) || !(density > 0)) {
+                    throw fail(line_no, "type must be in [1, 255], diameter and density > 0");
+                }
+                slot_of_id[id] = out.particles.size();
+                out.particles.add({x - lo[0], y - lo[1], z - lo[2]}, 0.5 * diameter, density,
+                                  static_cast<Species>(type - 1));
+                out.particles.tag.back() = static_cast<Index>(id - 1);
+                ++read;
+            }
+            if (read < atoms) {
+                throw fail(line_no, fmt::format("file ends after {} of {} atoms", read, atoms));
+            }
+            have_atoms = true;
+        } else if (section == "Velocities") {
+            if (!have_atoms) throw fail(line_no, "Velocities before Atoms");
+            std::size_t read = 0;
+            while (read < atoms && std::getline(in, line)) {
+                ++line_no;
+                const std::string s = strip_comment(line);
+                if (is_blank(s)) continue;
+                std::istringstream words(s);
+                std::size_t id = 0;
+                Vec3 v;
+                words >> id >> v.x >> v.y >> v.z;
+                if (words.fail() || id < 1 || id > atoms) {
+                    throw fail(line_no, "expected 'id vx vy vz' with a known id");
+                }
+                out.particles.velocity[slot_of_id[id]] = v;
+                ++read;
+            }
+            if (read < atoms) {
+                throw fail(line_no, fmt::format("file ends after {} of {} velocities", read, atoms));
+            }
+        } else {
+            // Sections jamdem does not use (Masses, Bonds, ...): skip to the next keyword.
+        }
+        section.clear();
+        while (std::getline(in, line)) {
+            ++line_no;
+            const std::string s = strip_comment(line);
+            if (is_blank(s)) continue;
+            const auto first = s.find_first_not_of(" \t");
+            if (std::isalpha(static_cast<unsigned char>(s[first]))) {
+                std::istringstream(s) >> next;
+                section = next;
+                break;
+            }
+        }
+    }
+    if (!have_atoms) throw fail(line_no, "no Atoms section");
+    for (auto& r : out.particles.position) r = out.box.wrap(r);
+    return out;
+}
+
+}  // namespace jamdem

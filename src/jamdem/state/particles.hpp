@@ -1,0 +1,54 @@
+#pragma once
+/// Particles: per-particle state as a structure of arrays, one array per field. The arrays are
+/// the data model: the pair loop, the integrator and the analysis are functions over them.
+/// Invariant: all arrays have the same size; positions are wrapped into the box.
+#include <cstdint>
+#include <numbers>
+#include <vector>
+
+#include "jamdem/core/vec3.hpp"
+
+namespace jamdem {
+
+using Index = std::uint32_t;
+using Species = std::uint8_t;
+
+struct Particles {
+    std::vector<Vec3> position;     // [m], wrapped into the box
+    std::vector<Vec3> velocity;     // [m/s], non-affine (peculiar) part under box deformation
+    std::vector<Vec3> force;        // [N], recomputed every step
+    std::vector<double> radius;     // [m]
+    std::vector<double> inv_mass;   // [1/kg]
+    std::vector<Species> species;   // index into the species-pair table
+    std::vector<Index> tag;         // original index; survives reordering
+
+    std::size_t size() const { return position.size(); }
+
+    /// Appends a particle at rest; mass from density [kg/m^3] and radius [m].
+    void add(const Vec3& r, double rad, double density, Species s) {
+        position.push_back(r);
+        velocity.push_back({});
+        force.push_back({});
+        radius.push_back(rad);
+        inv_mass.push_back(1.0 / (density * sphere_volume(rad)));
+        species.push_back(s);
+        tag.push_back(static_cast<Index>(tag.size()));
+    }
+
+    static double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
+};
+
+/// Sum of sphere volumes [m^3].
+inline double solid_volume(const Particles& p) {
+    double v = 0.0;
+    for (double r : p.radius) v += Particles::sphere_volume(r);
+    return v;
+}
+
+inline double largest_radius(const Particles& p) {
+    double m = 0.0;
+    for (double r : p.radius) m = r > m ? r : m;
+    return m;
+}
+
+}  // namespace jamdem

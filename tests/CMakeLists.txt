@@ -1,0 +1,22 @@
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+add_executable(jamdem_tests
+  physics/collision_test.cpp
+  physics/conservation_test.cpp
+  physics/derivative_test.cpp
+  unit/determinism_test.cpp
+  unit/hgrid_test.cpp
+  unit/initial_packing_test.cpp
+  unit/lammps_data_test.cpp
+  unit/regime_test.cpp
+)
+target_include_directories(jamdem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(jamdem_tests PRIVATE
+  JAMDEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(jamdem_tests PRIVATE jamdem::core GTest::gtest_main)
+gtest_discover_tests(jamdem_tests DISCOVERY_TIMEOUT 60)
+
+# The CLI as a user meets it: exit codes and one-line errors.
+add_test(NAME cli.errors_and_exit_codes
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:jamdem>)

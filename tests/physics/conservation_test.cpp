@@ -1,0 +1,98 @@
+// Conservation laws of the integrator and the pair loop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "jamdem/contact/regime.hpp"
+#include "jamdem/dynamics/simulation.hpp"
+#include "support/scenes.hpp"
+
+namespace jamdem {
+namespace {
+
+TEST(Conservation, MomentumToRoundOffWithDashpotsOn) {
+    RandomPacking s = test::random_system(1000, 0.5, 0.5, 0.6, 21);
+    test::randomize_velocities(s.particles, 0.05, 4);
+    const Vec3 p0 = test::total_momentum(s.particles);
+    double scale = 0.0;
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+        scale += norm(s.particles.velocity[i]) / s.particles.inv_mass[i];
+    }
+    ContactModel model{LinearSpringDashpot{}, ContactTable(2, {1e5, 1.0})};
+    Simulation sim(std::move(s.particles), s.box, model, {2e-7, 0.0, 1e-4});
+    sim.run(300);
+    ASSERT_GT(sim.totals().contacts, 100u);
+    const Vec3 drift = test::total_momentum(sim.particles()) - p0;
+    EXPECT_LT(norm(drift), 1e-13 * scale) << "relative drift " << norm(drift) / scale;
+}
+
+// FCC crystal compressed so that every nearest-neighbour contact persists while the particles
+// vibrate: the linear springs never open, so the energy is smooth and velocity Verlet's
+// fluctuation must scale as dt².
+Simulation vibrating_crystal(double dt) {
+    const int cells = 4;
+    const double radius = 1.5e-3;
+    const double nearest = 2.0 * radius * 0.99;
+    const double a = nearest * std::sqrt(2.0);
+    Particles p;
+    const Vec3 basis[4] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+    for (int x = 0; x < cells; ++x) {
+        for (int y = 0; y < cells; ++y) {
+            for (int z = 0; z < cells; ++z) {
+                for (const Vec3& b : basis) {
+                    p.add((Vec3{double(x), double(y), double(z)} + b) * a, radius, 2000, 0);
+                }
+            }
+        }
+    }
+    test::randomize_velocities(p, 0.3, 8);
+    const double side = a * cells;
+    return Simulation(std::move(p), PeriodicBox({side, side, side}),
+                      {LinearSpringDashpot{}, ContactTable(1, {1e5, 0.0})}, {dt, 0.0, 2e-4});
+}
+
+double energy_fluctuation(double dt, double duration) {
+    Simulation sim = vibrating_crystal(dt);
+    const double e0 = sim.kinetic_energy() + sim.totals().potential_energy;
+    double worst = 0.0;
+    const auto steps = static_cast<std::uint64_t>(std::llround(duration / dt));
+    for (std::uint64_t s = 0; s < steps; ++s) {
+        sim.step();
+        EXPECT_EQ(sim.totals().contacts, 6u * sim.particles().size()) << "a contact opened";
+        worst = std::max(worst,
+                         std::abs(sim.kinetic_energy() + sim.totals().potential_energy - e0));
+    }
+    return worst / e0;
+}
+
+TEST(Conservation, EnergyFluctuationShrinksFourfoldPerHalvingOfDt) {
+    const double m = 2000.0 * Particles::sphere_volume(1.5e-3);
+    const double tc = std::numbers::pi * std::sqrt(0.5 * m / 1e5);
+    const double duration = 20.0 * tc;
+    const double coarse = energy_fluctuation(tc / 20.0, duration);
+    const double medium = energy_fluctuation(tc / 40.0, duration);
+    const double fine = energy_fluctuation(tc / 80.0, duration);
+    std::printf("relative energy fluctuation: %.3e %.3e %.3e\n", coarse, medium, fine);
+    EXPECT_LT(coarse, 1e-2);
+    EXPECT_NEAR(coarse / medium, 4.0, 0.6);
+    EXPECT_NEAR(medium / fine, 4.0, 0.6);
+}
+
+TEST(Conservation, DragAloneDecaysVelocityAtItsRate) {
+    // One free particle: the velocity must decay as exp(−γ_b t / m), to O(dt).
+    Particles p;
+    p.add({0.01, 0.01, 0.01}, 1.5e-3, 2000, 0);
+    p.velocity[0] = {0.1, 0, 0};
+    const double m = 1.0 / p.inv_mass[0];
+    const double drag = 1.0;
+    const double dt = 1e-3 * m / drag;
+    Simulation sim(std::move(p), PeriodicBox({0.03, 0.03, 0.03}),
+                   {LinearSpringDashpot{}, ContactTable(1, {1e5, 0.0})}, {dt, drag, 1e-4});
+    sim.run(1000);
+    const double t = 1000 * dt;
+    EXPECT_NEAR(sim.particles().velocity[0].x / 0.1, std::exp(-drag * t / m), 1e-3);
+}
+
+}  // namespace
+}  // namespace jamdem

@@ -1,0 +1,53 @@
+#pragma once
+/// Scenes shared by tests and benchmarks: random systems built directly from arrays (overlaps
+/// allowed where a test wants contacts) and the paper's parameters.
+#include <cmath>
+
+#include "jamdem/core/rng.hpp"
+#include "jamdem/protocol/bidisperse.hpp"
+
+namespace jamdem::test {
+
+/// N spheres at uniformly random positions (overlaps allowed) in a cube sized for packing
+/// fraction phi. Bidisperse from (δ, X_S) when polydisperse is false; otherwise radii uniform
+/// in [δ r_L, r_L], each its own species class by size (species 0 above the middle, 1 below).
+inline RandomPacking random_system(std::size_t n, double size_ratio, double x_small, double phi,
+                                   std::uint64_t seed, bool polydisperse = false) {
+    const Material material;
+    Rng rng(seed);
+    std::vector<ParticleKind> kinds;
+    if (polydisperse) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const double r = material.large_radius * rng.uniform(size_ratio, 1.0);
+            const Species s = r > 0.5 * (1.0 + size_ratio) * material.large_radius ? 0 : 1;
+            kinds.push_back({r, material.density, s});
+        }
+    } else {
+        kinds = bidisperse_kinds({n, size_ratio, x_small}, material);
+    }
+    double solid = 0.0;
+    for (const auto& k : kinds) solid += Particles::sphere_volume(k.radius);
+    const double side = std::cbrt(solid / phi);
+    RandomPacking out{{}, PeriodicBox({side, side, side})};
+    for (const auto& k : kinds) {
+        out.particles.add({rng.uniform(0, side), rng.uniform(0, side), rng.uniform(0, side)},
+                          k.radius, k.density, k.species);
+    }
+    return out;
+}
+
+/// Velocities with components uniform in [−speed, speed].
+inline void randomize_velocities(Particles& p, double speed, std::uint64_t seed) {
+    Rng rng(seed);
+    for (auto& v : p.velocity) {
+        v = {rng.uniform(-speed, speed), rng.uniform(-speed, speed), rng.uniform(-speed, speed)};
+    }
+}
+
+inline Vec3 total_momentum(const Particles& p) {
+    Vec3 m{};
+    for (std::size_t i = 0; i < p.size(); ++i) m += p.velocity[i] * (1.0 / p.inv_mass[i]);
+    return m;
+}
+
+}  // namespace jamdem::test

@@ -1,0 +1,142 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "jamdem/neighbor/hgrid.hpp"
+#include "jamdem/neighbor/verlet_list.hpp"
+#include "support/scenes.hpp"
+
+namespace jamdem {
+namespace {
+
+struct GridCase {
+    double size_ratio;
+    double x_small;
+    std::size_t particles;  // enough for a few large spheres and a box > 2 (2 r_L + skin)
+};
+
+class HgridVersusBruteForce : public ::testing::TestWithParam<GridCase> {};
+
+TEST_P(HgridVersusBruteForce, SamePairs) {
+    const auto [size_ratio, x_small, particles] = GetParam();
+    RandomPacking s = test::random_system(particles, size_ratio, x_small, 0.45, 7);
+    const double skin = 0.4 * size_ratio * 1.5e-3;
+    HierarchicalGrid grid;
+    PairList list;
+    grid.build(s.particles, s.box, skin, list);
+    const auto expected = sorted_pairs(brute_force_pairs(s.particles, s.box, skin));
+    ASSERT_GT(2 * expected.size(), s.particles.size()) << "too few pairs to test anything";
+    EXPECT_EQ(sorted_pairs(list), expected);
+    EXPECT_EQ(list.pair_count(), expected.size()) << "a pair was listed twice";
+    if (size_ratio < 0.5 && x_small > 0.0) {
+        EXPECT_EQ(grid.levels().size(), 2u);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SizeRatiosAndConcentrations, HgridVersusBruteForce,
+    ::testing::Values(GridCase{1.0, 0.0, 1500}, GridCase{0.5, 0.1, 1500},
+                      GridCase{0.5, 0.5, 1500}, GridCase{0.5, 0.9, 3000},
+                      GridCase{0.2, 0.1, 1500}, GridCase{0.2, 0.5, 3000},
+                      GridCase{0.2, 0.9, 6000}, GridCase{0.1, 0.1, 3000},
+                      GridCase{0.1, 0.5, 6000}, GridCase{0.1, 0.9, 9000}),
+    [](const auto& param_info) {
+        const GridCase& c = param_info.param;
+        return "delta" + std::to_string(static_cast<int>(c.size_ratio * 100)) + "_xs" +
+               std::to_string(static_cast<int>(c.x_small * 100));
+    });
+
+TEST(Hgrid, PolydisperseMatchesBruteForce) {
+    RandomPacking s = test::random_system(2000, 0.1, 0.0, 0.5, 11, /*polydisperse=*/true);
+    const double skin = 0.05 * 1.5e-3;
+    HierarchicalGrid grid;
+    PairList list;
+    grid.build(s.particles, s.box, skin, list);
+    EXPECT_GE(grid.levels().size(), 3u);
+    EXPECT_EQ(sorted_pairs(list), sorted_pairs(brute_force_pairs(s.particles, s.box, skin)));
+}
+
+TEST(Hgrid, PairsAcrossEveryBoundary) {
+    // Particles hugging the faces, edges and corners pair only through periodic images.
+    const PeriodicBox box({0.02, 0.02, 0.02});
+    Particles p;
+    const double r = 1e-3, eps = 1e-4;
+    for (double x : {eps, 0.02 - eps}) {
+        for (double y : {eps, 0.02 - eps}) {
+            for (double z : {eps, 0.02 - eps}) p.add({x, y, z}, r, 2000, 0);
+        }
+    }
+    HierarchicalGrid grid;
+    PairList list;
+    grid.build(p, box, 1e-4, list);
+    // All 8 corner particles are mutually within 2 eps per axis through the images: 28 pairs.
+    EXPECT_EQ(list.pair_count(), 28u);
+    EXPECT_EQ(sorted_pairs(list), sorted_pairs(brute_force_pairs(p, box, 1e-4)));
+}
+
+TEST(Hgrid, TinyBoxWithFewCellsPerSide) {
+    // 1-2 cells per side on the coarse level: every distinct cell must be visited once.
+    RandomPacking s = test::random_system(60, 0.3, 0.3, 0.3, 3);
+    const double skin = 0.1e-3;
+    HierarchicalGrid grid;
+    PairList list;
+    grid.build(s.particles, s.box, skin, list);
+    EXPECT_LE(grid.levels().back().cells[0], 2);
+    const auto expected = sorted_pairs(brute_force_pairs(s.particles, s.box, skin));
+    EXPECT_EQ(sorted_pairs(list), expected);
+    EXPECT_EQ(list.pair_count(), expected.size());
+}
+
+TEST(Hgrid, RefusesBoxTooSmallForMinimumImage) {
+    const PeriodicBox box({0.005, 0.005, 0.005});
+    Particles p;
+    p.add({0.001, 0.001, 0.001}, 1.5e-3, 2000, 0);
+    p.add({0.004, 0.004, 0.004}, 1.5e-3, 2000, 0);
+    HierarchicalGrid grid;
+    PairList list;
+    EXPECT_THROW(grid.build(p, box, 1e-4, list), InputError);
+}
+
+// Under affine compression alone no particle moves in fractional coordinates, so only the
+// shrinking of gaps can invalidate the list: the easy bug is a trigger that never fires.
+TEST(VerletList, AffineCompressionTriggersRebuildBeforeAContactIsMissed) {
+    RandomPacking s = test::random_system(1200, 0.2, 0.5, 0.5, 5);
+    const double skin = 0.2 * 0.2 * 1.5e-3;
+    VerletList verlet(skin);
+    verlet.rebuild(s.particles, s.box);
+    int steps_without_rebuild = 0;
+    for (int step = 0; step < 400 && !verlet.needs_rebuild(s.particles, s.box); ++step) {
+        deform_affinely(s.box, s.particles.position, 0.9999);
+        const auto contacts = sorted_pairs(brute_force_pairs(s.particles, s.box, 0.0));
+        const auto listed = sorted_pairs(verlet.pairs());
+        ASSERT_TRUE(std::includes(listed.begin(), listed.end(), contacts.begin(), contacts.end()))
+            << "contact missing after " << step + 1 << " compression steps without a rebuild";
+        ++steps_without_rebuild;
+    }
+    EXPECT_GT(steps_without_rebuild, 0);
+    EXPECT_LT(steps_without_rebuild, 400) << "pure compression never triggered a rebuild";
+}
+
+TEST(VerletList, ListStaysCompleteWhileParticlesMoveAndBoxShrinks) {
+    RandomPacking s = test::random_system(800, 0.5, 0.5, 0.5, 9);
+    const double skin = 0.25 * 1.5e-3;
+    VerletList verlet(skin);
+    verlet.rebuild(s.particles, s.box);
+    Rng rng(2);
+    for (int step = 0; step < 200; ++step) {
+        for (auto& r : s.particles.position) {
+            r = s.box.wrap(r + Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)} *
+                                   2e-5);
+        }
+        deform_affinely(s.box, s.particles.position, 0.99995);
+        verlet.update(s.particles, s.box);
+        const auto contacts = sorted_pairs(brute_force_pairs(s.particles, s.box, 0.0));
+        const auto listed = sorted_pairs(verlet.pairs());
+        ASSERT_TRUE(std::includes(listed.begin(), listed.end(), contacts.begin(), contacts.end()))
+            << "step " << step;
+    }
+    EXPECT_GT(verlet.rebuild_count(), 1u);
+}
+
+}  // namespace
+}  // namespace jamdem
