@@ -18,9 +18,11 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
 
 # Warnings and reproducibility flags for every jamdem target. -ffp-contract=off keeps results
-# bit-identical whether or not the compiler would fuse multiply-adds.
+# bit-identical whether or not the compiler would fuse multiply-adds; -fno-math-errno lets sqrt
+# inline (jamdem never reads errno), with identical results.
 add_library(jamdem_flags INTERFACE)
-target_compile_options(jamdem_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -ffp-contract=off)
+target_compile_options(jamdem_flags INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -ffp-contract=off -fno-math-errno)
 if(JAMDEM_NATIVE)
   target_compile_options(jamdem_flags INTERFACE -march=native)
 endif()

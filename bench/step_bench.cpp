@@ -21,9 +21,10 @@ std::string peer_data_dir() {
     return env != nullptr ? env : JAMDEM_PEER_DATA_DIR;
 }
 
-double position_hash(const Particles& p) {
+double position_hash(const Particles& p, const PeriodicBox& box) {
     std::uint64_t h = 1469598103934665603ULL;
-    for (const Vec3& r : p.position) {
+    for (const Vec3& unwrapped : p.position) {
+        const Vec3 r = box.wrap(unwrapped);
         std::uint64_t bits[3];
         std::memcpy(bits, &r, sizeof bits);
         for (std::uint64_t b : bits) h = (h ^ b) * 1099511628211ULL;
@@ -44,12 +45,15 @@ Simulation peer_case(char name, double size_ratio) {
 void peer_benchmark(benchmark::State& state, char name, double size_ratio, double strain_rate) {
     Simulation sim = peer_case(name, size_ratio);
     sim.run(200);
-    state.counters["hash"] = position_hash(sim.particles());
+    state.counters["hash"] = position_hash(sim.particles(), sim.box());
     const std::size_t rebuilds = sim.neighbors().rebuild_count();
     for (auto _ : state) sim.step(strain_rate);
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(sim.particles().size()));
     state.counters["rebuilds"] = static_cast<double>(sim.neighbors().rebuild_count() - rebuilds);
     state.counters["dt"] = sim.params().time_step;
+    const auto n = static_cast<double>(sim.particles().size());
+    state.counters["pairs/N"] = static_cast<double>(sim.neighbors().pairs().pair_count()) / n;
+    state.counters["contacts/N"] = static_cast<double>(sim.observe().contacts) / n;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@ add_library(jamdem_core
   jamdem/io/text_file.cpp
   jamdem/neighbor/brute_force.cpp
   jamdem/neighbor/hgrid.cpp
+  jamdem/neighbor/spatial_order.cpp
   jamdem/neighbor/verlet_list.cpp
   jamdem/protocol/bidisperse.cpp
   jamdem/state/initial_packing.cpp

@@ -46,10 +46,10 @@ void run_demo(const DemoOptions& options) {
     for (std::uint64_t s = 1; s <= options.steps; ++s) {
         sim.step(strain_rate);
         if (s % report == 0) {
+            const Observables o = sim.observe();
             fmt::print("{:>8} {:>7.4f} {:>12.5g} {:>12.5g} {:>12.5g} {:>7.3f}\n", s,
-                       sim.packing_fraction(), sim.pressure(), sim.kinetic_energy(),
-                       sim.totals().potential_energy,
-                       2.0 * static_cast<double>(sim.totals().contacts) /
+                       o.packing_fraction, o.pressure, o.kinetic_energy, o.potential_energy,
+                       2.0 * static_cast<double>(o.contacts) /
                            static_cast<double>(sim.particles().size()));
         }
     }

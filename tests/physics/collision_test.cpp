@@ -41,9 +41,12 @@ CollisionResult collide(const ContactLaw& law, double damping, double dt) {
     ContactModel model{law, ContactTable(2, {kStiffness, damping})};
     Simulation sim(std::move(p), PeriodicBox({0.03, 0.03, 0.03}), model, {dt, 0.0, 1e-4});
 
+    // Indices follow the spatial sort; tags name the particles.
+    auto large = [&] { return sim.particles().tag[0] == 0 ? 0 : 1; };
     auto overlap = [&] {
         const auto& q = sim.particles();
-        return kLarge + kSmall - norm(sim.box().minimum_image(q.position[1] - q.position[0]));
+        const int a = large();
+        return kLarge + kSmall - norm(sim.box().minimum_image(q.position[1 - a] - q.position[a]));
     };
     double previous = overlap();
     double start = -1.0, end = -1.0;
@@ -56,7 +59,7 @@ CollisionResult collide(const ContactLaw& law, double damping, double dt) {
         previous = now;
     }
     const auto& q = sim.particles();
-    return {end - start, (q.velocity[1].x - q.velocity[0].x) / v0};
+    return {end - start, (q.velocity[1 - large()].x - q.velocity[large()].x) / v0};
 }
 
 class LinearCollision : public ::testing::TestWithParam<double> {};
@@ -132,13 +135,14 @@ TEST(HertzCollision, ElasticRestitutionIsOneAndContactTimeFollowsHertz) {
     Simulation sim(std::move(p), PeriodicBox({0.03, 0.03, 0.03}),
                    {Hertz{}, ContactTable(2, {k, 0.0})}, {dt, 0.0, 1e-4});
     std::uint64_t in_contact = 0;
-    while (in_contact == 0 || sim.totals().contacts > 0) {
+    while (in_contact == 0 || sim.observe().contacts > 0) {
         sim.step();
-        if (sim.totals().contacts > 0) ++in_contact;
+        if (sim.observe().contacts > 0) ++in_contact;
         ASSERT_LT(sim.step_count(), 100000u);
     }
     const auto& q = sim.particles();
-    EXPECT_NEAR((q.velocity[1].x - q.velocity[0].x) / v0, 1.0, 1e-4);
+    const int a = q.tag[0] == 0 ? 0 : 1;
+    EXPECT_NEAR((q.velocity[1 - a].x - q.velocity[a].x) / v0, 1.0, 1e-4);
     EXPECT_NEAR(static_cast<double>(in_contact) * dt / tc, 1.0, 2e-3);
 }
 

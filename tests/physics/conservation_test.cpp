@@ -22,7 +22,7 @@ TEST(Conservation, MomentumToRoundOffWithDashpotsOn) {
     ContactModel model{LinearSpringDashpot{}, ContactTable(2, {1e5, 1.0})};
     Simulation sim(std::move(s.particles), s.box, model, {2e-7, 0.0, 1e-4});
     sim.run(300);
-    ASSERT_GT(sim.totals().contacts, 100u);
+    ASSERT_GT(sim.observe().contacts, 100u);
     const Vec3 drift = test::total_momentum(sim.particles()) - p0;
     EXPECT_LT(norm(drift), 1e-13 * scale) << "relative drift " << norm(drift) / scale;
 }
@@ -54,14 +54,17 @@ Simulation vibrating_crystal(double dt) {
 
 double energy_fluctuation(double dt, double duration) {
     Simulation sim = vibrating_crystal(dt);
-    const double e0 = sim.kinetic_energy() + sim.totals().potential_energy;
+    auto energy = [&] {
+        const Observables o = sim.observe();
+        EXPECT_EQ(o.contacts, 6u * sim.particles().size()) << "a contact opened";
+        return o.kinetic_energy + o.potential_energy;
+    };
+    const double e0 = energy();
     double worst = 0.0;
     const auto steps = static_cast<std::uint64_t>(std::llround(duration / dt));
     for (std::uint64_t s = 0; s < steps; ++s) {
         sim.step();
-        EXPECT_EQ(sim.totals().contacts, 6u * sim.particles().size()) << "a contact opened";
-        worst = std::max(worst,
-                         std::abs(sim.kinetic_energy() + sim.totals().potential_energy - e0));
+        worst = std::max(worst, std::abs(energy() - e0));
     }
     return worst / e0;
 }

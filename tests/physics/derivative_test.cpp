@@ -26,12 +26,12 @@ TEST(Derivatives, LinearForceIsEnergyDerivative) {
 
 TEST(Derivatives, HertzForceIsEnergyDerivative) { expect_force_is_energy_derivative(Hertz{}, 1e8); }
 
-double elastic_energy(const ContactModel& model, const PeriodicBox& box, Particles p,
+double elastic_energy(const ContactModel& model, const PeriodicBox& box, const Particles& p,
                       double skin) {
     HierarchicalGrid grid;
     PairList list;
     grid.build(p, box, skin, list);
-    return compute_forces(model, box, 0.0, 0.0, list, p).potential_energy;
+    return measure_contacts(model, box, 0.0, list, p).potential_energy;
 }
 
 class SystemDerivatives : public ::testing::TestWithParam<int> {
@@ -76,8 +76,8 @@ TEST_P(SystemDerivatives, VirialPressureIsMinusEnergyVolumeDerivative) {
     HierarchicalGrid grid;
     PairList list;
     grid.build(s.particles, s.box, skin, list);
-    Particles p = s.particles;
-    const ForceTotals totals = compute_forces(m, s.box, 0.0, 0.0, list, p);
+    const Particles& p = s.particles;
+    const ForceTotals totals = measure_contacts(m, s.box, 0.0, list, p);
     const double pressure = totals.virial / (3.0 * s.box.volume());
     ASSERT_GT(pressure, 0.0);
 

@@ -15,6 +15,21 @@ struct GridCase {
     std::size_t particles;  // enough for a few large spheres and a box > 2 (2 r_L + skin)
 };
 
+// Every listed pair's image code must give the minimum-image separation.
+void expect_images_are_minimum(const PairList& list, const Particles& p, const PeriodicBox& box) {
+    ASSERT_EQ(list.image.size(), list.neighbors.size());
+    const auto shift = image_shifts(box);
+    for (Index i = 0; i + 1 < list.offsets.size(); ++i) {
+        for (Index k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+            const Index j = list.neighbors[k];
+            const Vec3 raw = p.position[i] - p.position[j];
+            const Vec3 expected = box.minimum_image(raw);
+            const Vec3 got = raw + shift[list.image[k]];
+            ASSERT_LT(norm(got - expected), 1e-15) << "pair " << i << "-" << j;
+        }
+    }
+}
+
 class HgridVersusBruteForce : public ::testing::TestWithParam<GridCase> {};
 
 TEST_P(HgridVersusBruteForce, SamePairs) {
@@ -28,6 +43,7 @@ TEST_P(HgridVersusBruteForce, SamePairs) {
     ASSERT_GT(2 * expected.size(), s.particles.size()) << "too few pairs to test anything";
     EXPECT_EQ(sorted_pairs(list), expected);
     EXPECT_EQ(list.pair_count(), expected.size()) << "a pair was listed twice";
+    expect_images_are_minimum(list, s.particles, s.box);
     if (size_ratio < 0.5 && x_small > 0.0) {
         EXPECT_EQ(grid.levels().size(), 2u);
     }
@@ -72,6 +88,7 @@ TEST(Hgrid, PairsAcrossEveryBoundary) {
     // All 8 corner particles are mutually within 2 eps per axis through the images: 28 pairs.
     EXPECT_EQ(list.pair_count(), 28u);
     EXPECT_EQ(sorted_pairs(list), sorted_pairs(brute_force_pairs(p, box, 1e-4)));
+    expect_images_are_minimum(list, p, box);
 }
 
 TEST(Hgrid, TinyBoxWithFewCellsPerSide) {
@@ -125,12 +142,16 @@ TEST(VerletList, ListStaysCompleteWhileParticlesMoveAndBoxShrinks) {
     Rng rng(2);
     for (int step = 0; step < 200; ++step) {
         for (auto& r : s.particles.position) {
-            r = s.box.wrap(r + Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)} *
-                                   2e-5);
+            r += Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)} * 2e-5;
         }
         deform_affinely(s.box, s.particles.position, 0.99995);
-        verlet.update(s.particles, s.box);
-        const auto contacts = sorted_pairs(brute_force_pairs(s.particles, s.box, 0.0));
+        if (verlet.needs_rebuild(s.particles, s.box)) {
+            for (auto& r : s.particles.position) r = s.box.wrap(r);
+            verlet.rebuild(s.particles, s.box);
+        }
+        Particles wrapped = s.particles;
+        for (auto& r : wrapped.position) r = s.box.wrap(r);
+        const auto contacts = sorted_pairs(brute_force_pairs(wrapped, s.box, 0.0));
         const auto listed = sorted_pairs(verlet.pairs());
         ASSERT_TRUE(std::includes(listed.begin(), listed.end(), contacts.begin(), contacts.end()))
             << "step " << step;

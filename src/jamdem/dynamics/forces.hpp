@@ -1,11 +1,15 @@
 #pragma once
 /// The pair-force loop, written once for every contact law (HOOMD's PotentialPair<Evaluator>).
+/// Separations come from the list's image codes (neighbor/pair_list.hpp), so positions may be
+/// unwrapped by up to the skin since the last list build.
 /// For each listed pair with overlap α = R_i + R_j − |r_ij| > 0 it applies +F to i and −F to j,
 /// so total momentum is conserved to round-off, then adds the background drag −γ_b v.
 /// The overlap rate includes the affine part of the deformation: with r_ij = x_i − x_j and an
 /// isotropic true strain rate ε̇, dα/dt = −n̂·(v_i − v_j) − ε̇ |r_ij|.
+#include <algorithm>
 #include <cmath>
 #include <variant>
+#include <vector>
 
 #include "jamdem/contact/contact_law.hpp"
 #include "jamdem/neighbor/pair_list.hpp"
@@ -20,51 +24,85 @@ struct ForceTotals {
     double max_relative_overlap = 0.0;  // max α / min(R_i, R_j)
 };
 
-template <class Law>
-ForceTotals compute_forces(const Law& law, const ContactTable& table, const PeriodicBox& box,
-                           double strain_rate, double drag, const PairList& list,
-                           Particles& p) {
-    ForceTotals totals;
+/// The one pair loop. Mode::forces writes F_i (contacts + drag) for the integrator and sums
+/// nothing; Mode::measure writes nothing and returns the totals, so that observing a state never
+/// changes its trajectory.
+enum class PairMode { forces, measure };
+
+template <PairMode kMode, class Law>
+ForceTotals pair_loop(const Law& law, const ContactTable& table, const PeriodicBox& box,
+                      double strain_rate, double drag, const PairList& list, const Particles& p,
+                      std::vector<Vec3>* forces) {
+    constexpr bool kMeasure = kMode == PairMode::measure;
     const auto n = static_cast<Index>(p.size());
-    for (auto& f : p.force) f = {};
+    // Raw pointers and local sums keep the hot loop in registers (no aliasing through vectors).
+    const Vec3* const position = p.position.data();
+    const Vec3* const velocity = p.velocity.data();
+    const double* const radius = p.radius.data();
+    const Species* const species = p.species.data();
+    const Index* const offsets = list.offsets.data();
+    const Index* const neighbors = list.neighbors.data();
+    const std::uint8_t* const image = list.image.data();
+    const std::array<Vec3, 27> shift = image_shifts(box);
+    Vec3* const force = kMeasure ? nullptr : forces->data();
+    ForceTotals totals;
+    if constexpr (!kMeasure) {
+        for (Index i = 0; i < n; ++i) force[i] = {};
+    }
     for (Index i = 0; i < n; ++i) {
-        const Vec3 ri = p.position[i];
-        const Vec3 vi = p.velocity[i];
-        const double radius_i = p.radius[i];
-        const Species si = p.species[i];
+        const Vec3 ri = position[i];
+        const Vec3 vi = velocity[i];
+        const double radius_i = radius[i];
+        const Species si = species[i];
         Vec3 fi{};
-        for (Index k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
-            const Index j = list.neighbors[k];
-            const Vec3 d = box.minimum_image(ri - p.position[j]);
-            const double sum_radii = radius_i + p.radius[j];
+        for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
+            const Index j = neighbors[k];
+            const Vec3 d = ri - position[j] + shift[image[k]];
+            const double sum_radii = radius_i + radius[j];
             const double r2 = norm2(d);
             if (r2 >= sum_radii * sum_radii) continue;
             const double r = std::sqrt(r2);
-            const Vec3 normal = d * (1.0 / r);
+            const double inverse_r = 1.0 / r;
             const double overlap = sum_radii - r;
-            const double rate = -dot(normal, vi - p.velocity[j]) - strain_rate * r;
-            const PairCoefficients& c = table(si, p.species[j]);
+            const double rate = -dot(d, vi - velocity[j]) * inverse_r - strain_rate * r;
+            const PairCoefficients& c = table(si, species[j]);
             const double f = law.force(c, overlap, rate);
-            const Vec3 fij = normal * f;
-            fi += fij;
-            p.force[j] -= fij;
-            totals.potential_energy += law.energy(c, overlap);
-            totals.virial += f * r;
-            ++totals.contacts;
-            const double relative = overlap / std::min(radius_i, p.radius[j]);
-            if (relative > totals.max_relative_overlap) totals.max_relative_overlap = relative;
+            if constexpr (kMeasure) {
+                totals.potential_energy += law.energy(c, overlap);
+                totals.virial += f * r;
+                ++totals.contacts;
+                totals.max_relative_overlap = std::max(
+                    totals.max_relative_overlap, overlap / std::min(radius_i, radius[j]));
+            } else {
+                const Vec3 fij = d * (f * inverse_r);
+                fi += fij;
+                force[j] -= fij;
+            }
         }
-        p.force[i] += fi - drag * vi;
+        if constexpr (!kMeasure) force[i] += fi - drag * vi;
     }
     return totals;
 }
 
-inline ForceTotals compute_forces(const ContactModel& model, const PeriodicBox& box,
-                                  double strain_rate, double drag, const PairList& list,
-                                  Particles& p) {
+/// Forces for the integrator: F_i = Σ_j contact forces − γ_b v_i.
+inline void compute_forces(const ContactModel& model, const PeriodicBox& box, double strain_rate,
+                           double drag, const PairList& list, Particles& p) {
+    std::visit(
+        [&](const auto& law) {
+            pair_loop<PairMode::forces>(law, model.table, box, strain_rate, drag, list, p,
+                                        &p.force);
+        },
+        model.law);
+}
+
+/// Contact totals of a state; reads the particles only.
+inline ForceTotals measure_contacts(const ContactModel& model, const PeriodicBox& box,
+                                    double strain_rate, const PairList& list,
+                                    const Particles& p) {
     return std::visit(
         [&](const auto& law) {
-            return compute_forces(law, model.table, box, strain_rate, drag, list, p);
+            return pair_loop<PairMode::measure>(law, model.table, box, strain_rate, 0.0, list,
+                                                p, nullptr);
         },
         model.law);
 }

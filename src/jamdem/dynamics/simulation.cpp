@@ -1,6 +1,9 @@
 #include "jamdem/dynamics/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "jamdem/neighbor/spatial_order.hpp"
 
 namespace jamdem {
 
@@ -12,14 +15,20 @@ Simulation::Simulation(Particles particles, PeriodicBox box, ContactModel model,
       params_(params),
       neighbors_(params.skin),
       solid_volume_(solid_volume(particles_)) {
-    for (auto& r : particles_.position) r = box_.wrap(r);
-    neighbors_.rebuild(particles_, box_);
+    rebuild_neighbors();
     evaluate_forces(0.0);
 }
 
+void Simulation::rebuild_neighbors() {
+    double smallest = particles_.radius.empty() ? 0.0 : particles_.radius[0];
+    for (double r : particles_.radius) smallest = std::min(smallest, r);
+    for (auto& r : particles_.position) r = box_.wrap(r);
+    reorder(particles_, spatial_order(particles_, box_, 2.0 * smallest + params_.skin));
+    neighbors_.rebuild(particles_, box_);
+}
+
 void Simulation::evaluate_forces(double strain_rate) {
-    totals_ = compute_forces(model_, box_, strain_rate, params_.drag, neighbors_.pairs(),
-                             particles_);
+    compute_forces(model_, box_, strain_rate, params_.drag, neighbors_.pairs(), particles_);
 }
 
 void Simulation::step(double strain_rate) {
@@ -28,13 +37,14 @@ void Simulation::step(double strain_rate) {
     const std::size_t n = particles_.size();
     for (std::size_t i = 0; i < n; ++i) {
         particles_.velocity[i] += particles_.force[i] * (half * particles_.inv_mass[i]);
-        particles_.position[i] = box_.wrap(particles_.position[i] + particles_.velocity[i] * dt);
+        particles_.position[i] += particles_.velocity[i] * dt;
     }
     if (strain_rate != 0.0) {
         deform_affinely(box_, particles_.position, std::exp(strain_rate * dt));
     }
-    neighbors_.update(particles_, box_);
+    if (neighbors_.needs_rebuild(particles_, box_)) rebuild_neighbors();
     evaluate_forces(strain_rate);
+    strain_rate_ = strain_rate;
     for (std::size_t i = 0; i < n; ++i) {
         particles_.velocity[i] += particles_.force[i] * (half * particles_.inv_mass[i]);
     }
@@ -53,8 +63,17 @@ double Simulation::kinetic_energy() const {
     return 0.5 * e;
 }
 
-double Simulation::pressure() const {
-    return (2.0 * kinetic_energy() + totals_.virial) / (3.0 * box_.volume());
+Observables Simulation::observe() const {
+    const ForceTotals t = measure_contacts(model_, box_, strain_rate_, neighbors_.pairs(),
+                                           particles_);
+    Observables o;
+    o.packing_fraction = packing_fraction();
+    o.kinetic_energy = kinetic_energy();
+    o.potential_energy = t.potential_energy;
+    o.pressure = (2.0 * o.kinetic_energy + t.virial) / (3.0 * box_.volume());
+    o.contacts = t.contacts;
+    o.max_relative_overlap = t.max_relative_overlap;
+    return o;
 }
 
 }  // namespace jamdem

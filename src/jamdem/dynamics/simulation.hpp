@@ -5,13 +5,25 @@
 ///   v += ½ dt F/m;  x += dt v;  affine scaling by exp(ε̇ dt);  update the Verlet list;
 ///   F = contacts + drag (at the half-step v);  v += ½ dt F/m.
 /// It owns its particles, box, model and neighbor list; the protocol drives it through step()
-/// and reads observables. It does not decide the time step: the caller passes a checked one.
+/// and reads observables. At every list rebuild positions are wrapped and particles reordered
+/// spatially: index i is not stable across steps, tag[i] is; between rebuilds a position may
+/// lie outside the box by less than the skin (wrap it with box().wrap() to output it). It does not decide the time step: the caller passes a checked one.
 #include <cstdint>
 
 #include "jamdem/dynamics/forces.hpp"
 #include "jamdem/neighbor/verlet_list.hpp"
 
 namespace jamdem {
+
+/// What a state looks like, measured without changing it.
+struct Observables {
+    double packing_fraction = 0.0;
+    double kinetic_energy = 0.0;    // Σ ½ m v² of the non-affine velocities [J]
+    double potential_energy = 0.0;  // [J]
+    double pressure = 0.0;          // virial pressure (2 E_kin + Σ f_ij·r_ij) / (3V) [Pa]
+    std::size_t contacts = 0;
+    double max_relative_overlap = 0.0;  // max α / min(R_i, R_j)
+};
 
 struct SimulationParams {
     double time_step = 0.0;  // [s], checked by check_time_step() beforehand
@@ -32,25 +44,26 @@ public:
     const PeriodicBox& box() const { return box_; }
     const ContactModel& model() const { return model_; }
     const SimulationParams& params() const { return params_; }
-    const ForceTotals& totals() const { return totals_; }
     const VerletList& neighbors() const { return neighbors_; }
     std::uint64_t step_count() const { return step_count_; }
 
     double kinetic_energy() const;
-    /// Virial pressure (2 E_kin + W) / (3V) [Pa], with W = Σ f_ij · r_ij from the last force
-    /// evaluation (it includes the dashpot forces).
-    double pressure() const;
     double packing_fraction() const { return solid_volume_ / box_.volume(); }
+    /// Contacts, energies and pressure of the current state (full-step velocities and the last
+    /// step's strain rate, so the dashpot part of the pressure is included). One pair pass.
+    Observables observe() const;
 
 private:
     void evaluate_forces(double strain_rate);
+    /// Sorts the particles spatially (for cache locality), then rebuilds the Verlet list.
+    void rebuild_neighbors();
 
     Particles particles_;
     PeriodicBox box_;
     ContactModel model_;
     SimulationParams params_;
     VerletList neighbors_;
-    ForceTotals totals_;
+    double strain_rate_ = 0.0;  // of the last step
     double solid_volume_ = 0.0;
     std::uint64_t step_count_ = 0;
 };

@@ -115,6 +115,7 @@ void HierarchicalGrid::build(const Particles& particles, const PeriodicBox& box,
     const auto n = static_cast<Index>(particles.size());
     out.offsets.assign(n + 1, 0);
     out.neighbors.clear();
+    out.image.clear();
     for (Index i = 0; i < n; ++i) {
         const Vec3& ri = particles.position[i];
         const double radius_i = particles.radius[i];
@@ -137,9 +138,13 @@ void HierarchicalGrid::build(const Particles& particles, const PeriodicBox& box,
                              ++k) {
                             const Index j = level.members[k];
                             if (l == own_level && j <= i) continue;
-                            const Vec3 d = box.minimum_image(ri - particles.position[j]);
+                            const Vec3 raw = ri - particles.position[j];
+                            const Vec3 d = box.minimum_image(raw);
                             const double cut = radius_i + particles.radius[j] + skin;
-                            if (norm2(d) < cut * cut) out.neighbors.push_back(j);
+                            if (norm2(d) < cut * cut) {
+                                out.neighbors.push_back(j);
+                                out.image.push_back(image_code(box, raw));
+                            }
                         }
                     }
                 }

@@ -25,9 +25,9 @@ bool VerletList::needs_rebuild(const Particles& particles, const PeriodicBox& bo
     double first = 0.0;
     double second = 0.0;
     for (std::size_t i = 0; i < particles.size(); ++i) {
-        const Vec3 moved = box.minimum_image(
-            box.from_fractional(box.to_fractional(particles.position[i]) -
-                                reference_fractional_[i]));
+        // Positions are not wrapped between builds, so the offset needs no minimum image.
+        const Vec3 moved =
+            box.from_fractional(box.to_fractional(particles.position[i]) - reference_fractional_[i]);
         const double u2 = norm2(moved);
         if (u2 > second * second) {
             const double u = std::sqrt(u2);
@@ -41,12 +41,6 @@ bool VerletList::needs_rebuild(const Particles& particles, const PeriodicBox& bo
         }
     }
     return false;
-}
-
-bool VerletList::update(const Particles& particles, const PeriodicBox& box) {
-    if (!needs_rebuild(particles, box)) return false;
-    rebuild(particles, box);
-    return true;
 }
 
 }  // namespace jamdem

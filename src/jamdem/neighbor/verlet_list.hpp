@@ -5,7 +5,8 @@
 /// counted separately: after scaling by s = min(L/L_build) every gap of the build is at least
 ///   s · skin − max(0, 1 − s) · 2 R_max − (u_1 + u_2),
 /// with u_1, u_2 the two largest non-affine displacements. The list is rebuilt when that bound
-/// reaches zero. Guarantees: after update(), every pair in contact is in pairs().
+/// reaches zero. Guarantee: while needs_rebuild() is false, every pair in contact is in pairs().
+/// Precondition: positions are wrapped for rebuild() and not re-wrapped until the next one.
 #include "jamdem/neighbor/hgrid.hpp"
 
 namespace jamdem {
@@ -15,8 +16,6 @@ public:
     /// skin [m] > 0.
     explicit VerletList(double skin) : skin_(skin) {}
 
-    /// Rebuilds if needed; returns true when it rebuilt.
-    bool update(const Particles& particles, const PeriodicBox& box);
     /// Unconditional rebuild (after particles were added, removed or reordered).
     void rebuild(const Particles& particles, const PeriodicBox& box);
     /// Whether a contact could be missing from the current list.

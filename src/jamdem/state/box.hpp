@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "jamdem/core/error.hpp"
 #include "jamdem/core/vec3.hpp"
 
 namespace jamdem {
@@ -19,24 +20,22 @@ public:
     const Vec3& lengths() const { return lengths_; }
     double volume() const { return lengths_.x * lengths_.y * lengths_.z; }
 
-    /// Shortest periodic image of a separation vector; valid for any input.
+    /// Shortest periodic image of a separation vector whose components lie in (−L, L), as the
+    /// difference of two wrapped positions (or fractional-coordinate offsets) does. Compares
+    /// instead of rounding: this sits in the innermost pair loop.
     Vec3 minimum_image(Vec3 d) const {
-        d.x -= lengths_.x * std::nearbyint(d.x * inverse_.x);
-        d.y -= lengths_.y * std::nearbyint(d.y * inverse_.y);
-        d.z -= lengths_.z * std::nearbyint(d.z * inverse_.z);
+        JAMDEM_ASSERT(std::abs(d.x) < lengths_.x && std::abs(d.y) < lengths_.y &&
+                      std::abs(d.z) < lengths_.z);
+        d.x += d.x > half_.x ? -lengths_.x : (d.x < -half_.x ? lengths_.x : 0.0);
+        d.y += d.y > half_.y ? -lengths_.y : (d.y < -half_.y ? lengths_.y : 0.0);
+        d.z += d.z > half_.z ? -lengths_.z : (d.z < -half_.z ? lengths_.z : 0.0);
         return d;
     }
 
-    /// Position mapped into [0, L).
+    /// Position mapped into [0, L); cheap for positions already inside.
     Vec3 wrap(Vec3 r) const {
-        r.x -= lengths_.x * std::floor(r.x * inverse_.x);
-        r.y -= lengths_.y * std::floor(r.y * inverse_.y);
-        r.z -= lengths_.z * std::floor(r.z * inverse_.z);
-        // floor can leave r == L for r slightly below 0 in floating point.
-        if (r.x >= lengths_.x) r.x = 0.0;
-        if (r.y >= lengths_.y) r.y = 0.0;
-        if (r.z >= lengths_.z) r.z = 0.0;
-        return r;
+        return {wrap_axis(r.x, lengths_.x, inverse_.x), wrap_axis(r.y, lengths_.y, inverse_.y),
+                wrap_axis(r.z, lengths_.z, inverse_.z)};
     }
 
     Vec3 to_fractional(const Vec3& r) const {
@@ -49,11 +48,19 @@ public:
     void set_lengths(Vec3 lengths) {
         lengths_ = lengths;
         inverse_ = {1.0 / lengths.x, 1.0 / lengths.y, 1.0 / lengths.z};
+        half_ = lengths * 0.5;
     }
 
 private:
+    static double wrap_axis(double x, double length, double inverse) {
+        if (x >= 0.0 && x < length) return x;
+        x -= length * std::floor(x * inverse);
+        return x < length ? x : 0.0;  // floor can leave x == L for x slightly below 0
+    }
+
     Vec3 lengths_{1.0, 1.0, 1.0};
     Vec3 inverse_{1.0, 1.0, 1.0};
+    Vec3 half_{0.5, 0.5, 0.5};
 };
 
 }  // namespace jamdem
@@ -61,10 +68,11 @@ private:
 namespace jamdem {
 
 /// Affine isotropic deformation: multiplies the box lengths and every position by `factor`
-/// (fractional coordinates unchanged). Velocities are not touched: they are the non-affine part.
+/// (fractional coordinates unchanged; a wrapped position stays wrapped). Velocities are not
+/// touched: they are the non-affine part.
 inline void deform_affinely(PeriodicBox& box, std::vector<Vec3>& positions, double factor) {
     box.set_lengths(box.lengths() * factor);
-    for (auto& r : positions) r = box.wrap(r * factor);
+    for (auto& r : positions) r *= factor;
 }
 
 }  // namespace jamdem

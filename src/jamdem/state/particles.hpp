@@ -1,7 +1,8 @@
 #pragma once
 /// Particles: per-particle state as a structure of arrays, one array per field. The arrays are
 /// the data model: the pair loop, the integrator and the analysis are functions over them.
-/// Invariant: all arrays have the same size; positions are wrapped into the box.
+/// Invariant: all arrays have the same size. Positions are wrapped into the box except inside a
+/// running Simulation between neighbor-list rebuilds (see dynamics/simulation.hpp).
 #include <cstdint>
 #include <numbers>
 #include <vector>
@@ -14,7 +15,7 @@ using Index = std::uint32_t;
 using Species = std::uint8_t;
 
 struct Particles {
-    std::vector<Vec3> position;     // [m], wrapped into the box
+    std::vector<Vec3> position;     // [m]
     std::vector<Vec3> velocity;     // [m/s], non-affine (peculiar) part under box deformation
     std::vector<Vec3> force;        // [N], recomputed every step
     std::vector<double> radius;     // [m]
@@ -49,6 +50,26 @@ inline double largest_radius(const Particles& p) {
     double m = 0.0;
     for (double r : p.radius) m = r > m ? r : m;
     return m;
+}
+
+}  // namespace jamdem
+
+namespace jamdem {
+
+/// Reorders every per-particle array so that new index k holds old particle order[k]
+/// (tags travel with their particles). order must be a permutation of 0..N-1.
+inline void reorder(Particles& p, const std::vector<Index>& order) {
+    auto permute = [&](auto& field) {
+        auto old = field;
+        for (std::size_t k = 0; k < order.size(); ++k) field[k] = old[order[k]];
+    };
+    permute(p.position);
+    permute(p.velocity);
+    permute(p.force);
+    permute(p.radius);
+    permute(p.inv_mass);
+    permute(p.species);
+    permute(p.tag);
 }
 
 }  // namespace jamdem
