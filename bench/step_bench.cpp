@@ -33,7 +33,7 @@ double position_hash(const Particles& p, const PeriodicBox& box) {
 }
 
 Simulation peer_case(char name, double size_ratio) {
-    RandomPacking s = read_lammps_data(peer_data_dir() + "/lammps_" + name + ".data.gz");
+    Snapshot s = read_lammps_data(peer_data_dir() + "/lammps_" + name + ".data.gz");
     const Material material;
     const auto masses = species_min_mass(s.particles, size_ratio < 1.0 ? 2 : 1);
     const ContactModel model = make_contact_model(material, masses);

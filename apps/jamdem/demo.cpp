@@ -29,7 +29,7 @@ void run_demo(const DemoOptions& options) {
     fmt::print("{}", describe(summary, spec, dt));
 
     constexpr double initial_phi = 0.3;
-    RandomPacking start = random_packing(bidisperse_kinds(spec, material), initial_phi, 0.0,
+    Snapshot start = random_packing(bidisperse_kinds(spec, material), initial_phi, 0.0,
                                          options.seed);
     const double smallest_diameter = 2.0 * material.large_radius * spec.size_ratio;
     Simulation sim(std::move(start.particles), start.box, summary.model,

@@ -12,7 +12,7 @@ namespace jamdem {
 namespace {
 
 TEST(Conservation, MomentumToRoundOffWithDashpotsOn) {
-    RandomPacking s = test::random_system(1000, 0.5, 0.5, 0.6, 21);
+    Snapshot s = test::random_system(1000, 0.5, 0.5, 0.6, 21);
     test::randomize_velocities(s.particles, 0.05, 4);
     const Vec3 p0 = test::total_momentum(s.particles);
     double scale = 0.0;

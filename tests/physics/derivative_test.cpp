@@ -43,7 +43,7 @@ protected:
 };
 
 TEST_P(SystemDerivatives, ForceOnEachParticleIsMinusEnergyGradient) {
-    RandomPacking s = test::random_system(300, 0.5, 0.5, 0.62, 13);
+    Snapshot s = test::random_system(300, 0.5, 0.5, 0.62, 13);
     const double skin = 1e-4;
     const ContactModel m = model();
     HierarchicalGrid grid;
@@ -70,7 +70,7 @@ TEST_P(SystemDerivatives, ForceOnEachParticleIsMinusEnergyGradient) {
 }
 
 TEST_P(SystemDerivatives, VirialPressureIsMinusEnergyVolumeDerivative) {
-    RandomPacking s = test::random_system(600, 0.3, 0.3, 0.62, 17);
+    Snapshot s = test::random_system(600, 0.3, 0.3, 0.62, 17);
     const double skin = 1e-4;
     const ContactModel m = model();
     HierarchicalGrid grid;

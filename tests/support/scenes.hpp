@@ -11,7 +11,7 @@ namespace jamdem::test {
 /// N spheres at uniformly random positions (overlaps allowed) in a cube sized for packing
 /// fraction phi. Bidisperse from (δ, X_S) when polydisperse is false; otherwise radii uniform
 /// in [δ r_L, r_L], each its own species class by size (species 0 above the middle, 1 below).
-inline RandomPacking random_system(std::size_t n, double size_ratio, double x_small, double phi,
+inline Snapshot random_system(std::size_t n, double size_ratio, double x_small, double phi,
                                    std::uint64_t seed, bool polydisperse = false) {
     const Material material;
     Rng rng(seed);
@@ -28,7 +28,7 @@ inline RandomPacking random_system(std::size_t n, double size_ratio, double x_sm
     double solid = 0.0;
     for (const auto& k : kinds) solid += Particles::sphere_volume(k.radius);
     const double side = std::cbrt(solid / phi);
-    RandomPacking out{{}, PeriodicBox({side, side, side})};
+    Snapshot out{{}, PeriodicBox({side, side, side})};
     for (const auto& k : kinds) {
         out.particles.add({rng.uniform(0, side), rng.uniform(0, side), rng.uniform(0, side)},
                           k.radius, k.density, k.species);

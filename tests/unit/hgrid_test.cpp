@@ -34,7 +34,7 @@ class HgridVersusBruteForce : public ::testing::TestWithParam<GridCase> {};
 
 TEST_P(HgridVersusBruteForce, SamePairs) {
     const auto [size_ratio, x_small, particles] = GetParam();
-    RandomPacking s = test::random_system(particles, size_ratio, x_small, 0.45, 7);
+    Snapshot s = test::random_system(particles, size_ratio, x_small, 0.45, 7);
     const double skin = 0.4 * size_ratio * 1.5e-3;
     HierarchicalGrid grid;
     PairList list;
@@ -63,7 +63,7 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(Hgrid, PolydisperseMatchesBruteForce) {
-    RandomPacking s = test::random_system(2000, 0.1, 0.0, 0.5, 11, /*polydisperse=*/true);
+    Snapshot s = test::random_system(2000, 0.1, 0.0, 0.5, 11, /*polydisperse=*/true);
     const double skin = 0.05 * 1.5e-3;
     HierarchicalGrid grid;
     PairList list;
@@ -93,7 +93,7 @@ TEST(Hgrid, PairsAcrossEveryBoundary) {
 
 TEST(Hgrid, TinyBoxWithFewCellsPerSide) {
     // 1-2 cells per side on the coarse level: every distinct cell must be visited once.
-    RandomPacking s = test::random_system(60, 0.3, 0.3, 0.3, 3);
+    Snapshot s = test::random_system(60, 0.3, 0.3, 0.3, 3);
     const double skin = 0.1e-3;
     HierarchicalGrid grid;
     PairList list;
@@ -117,7 +117,7 @@ TEST(Hgrid, RefusesBoxTooSmallForMinimumImage) {
 // Under affine compression alone no particle moves in fractional coordinates, so only the
 // shrinking of gaps can invalidate the list: the easy bug is a trigger that never fires.
 TEST(VerletList, AffineCompressionTriggersRebuildBeforeAContactIsMissed) {
-    RandomPacking s = test::random_system(1200, 0.2, 0.5, 0.5, 5);
+    Snapshot s = test::random_system(1200, 0.2, 0.5, 0.5, 5);
     const double skin = 0.2 * 0.2 * 1.5e-3;
     VerletList verlet(skin);
     verlet.rebuild(s.particles, s.box);
@@ -135,7 +135,7 @@ TEST(VerletList, AffineCompressionTriggersRebuildBeforeAContactIsMissed) {
 }
 
 TEST(VerletList, ListStaysCompleteWhileParticlesMoveAndBoxShrinks) {
-    RandomPacking s = test::random_system(800, 0.5, 0.5, 0.5, 9);
+    Snapshot s = test::random_system(800, 0.5, 0.5, 0.5, 9);
     const double skin = 0.25 * 1.5e-3;
     VerletList verlet(skin);
     verlet.rebuild(s.particles, s.box);

@@ -18,10 +18,10 @@ TEST(BidisperseCounts, MatchesTheTableOfThePhysicsNotes) {
     EXPECT_NEAR(c.x_small, 0.5, 1e-3);
 }
 
-TEST(RandomPacking, IsOverlapFreeAtTheRequestedPackingFraction) {
+TEST(Snapshot, IsOverlapFreeAtTheRequestedPackingFraction) {
     const Material material;
     const auto kinds = bidisperse_kinds({2000, 0.2, 0.3}, material);
-    const RandomPacking s = random_packing(kinds, 0.3, 1e-3, 42);
+    const Snapshot s = random_packing(kinds, 0.3, 1e-3, 42);
     ASSERT_EQ(s.particles.size(), 2000u);
     EXPECT_NEAR(solid_volume(s.particles) / s.box.volume(), 0.3, 1e-12);
     EXPECT_EQ(brute_force_pairs(s.particles, s.box, 0.0).pair_count(), 0u);
@@ -30,7 +30,7 @@ TEST(RandomPacking, IsOverlapFreeAtTheRequestedPackingFraction) {
     }
 }
 
-TEST(RandomPacking, TooDenseStartIsAnInputErrorNamingTheKey) {
+TEST(Snapshot, TooDenseStartIsAnInputErrorNamingTheKey) {
     const auto kinds = bidisperse_kinds({300, 1.0, 0.0}, Material{});
     try {
         random_packing(kinds, 0.6, 0.0, 1, 2000);

@@ -10,7 +10,7 @@ namespace {
 
 const std::string kData = JAMDEM_TEST_DATA_DIR;
 
-void expect_three_spheres(const RandomPacking& s) {
+void expect_three_spheres(const Snapshot& s) {
     ASSERT_EQ(s.particles.size(), 3u);
     EXPECT_DOUBLE_EQ(s.box.lengths().x, 0.03);
     // File order kept; tags are ids − 1; types → species; box shifted to start at 0.

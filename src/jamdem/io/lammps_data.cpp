@@ -21,7 +21,7 @@ bool is_blank(const std::string& s) { return s.find_first_not_of(" \t\r") == std
 
 }  // namespace
 
-RandomPacking read_lammps_data(const std::string& path) {
+Snapshot read_lammps_data(const std::string& path) {
     std::istringstream in(read_maybe_gzipped(path));
     auto fail = [&](std::size_t line, const std::string& what) {
         return InputError(fmt::format("{}:{}: {}", path, line, what));
@@ -64,7 +64,7 @@ RandomPacking read_lammps_data(const std::string& path) {
         if (!have_box[a] || !(hi[a] > lo[a])) throw fail(line_no, "missing or empty box bounds");
     }
 
-    RandomPacking out;
+    Snapshot out;
     out.box = PeriodicBox({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
     std::vector<std::size_t> slot_of_id(atoms + 1, atoms);
     bool have_atoms = false;

@@ -5,11 +5,11 @@
 /// particles keep the file's order and tag = id − 1. Positions are shifted so the box starts at 0.
 #include <string>
 
-#include "jamdem/state/initial_packing.hpp"
+#include "jamdem/state/snapshot.hpp"
 
 namespace jamdem {
 
 /// Throws InputError naming the file and line for anything malformed or truncated.
-RandomPacking read_lammps_data(const std::string& path);
+Snapshot read_lammps_data(const std::string& path);
 
 }  // namespace jamdem

@@ -31,7 +31,7 @@ double small_volume_fraction(std::size_t large, std::size_t small, double size_r
     return vs / (static_cast<double>(large) + vs);
 }
 
-RandomPacking random_packing(const std::vector<ParticleKind>& kinds, double phi, double speed,
+Snapshot random_packing(const std::vector<ParticleKind>& kinds, double phi, double speed,
                              std::uint64_t seed, int max_attempts) {
     double solid = 0.0;
     double max_radius = 0.0;
@@ -40,7 +40,7 @@ RandomPacking random_packing(const std::vector<ParticleKind>& kinds, double phi,
         max_radius = std::max(max_radius, k.radius);
     }
     const double side = std::cbrt(solid / phi);
-    RandomPacking out{{}, PeriodicBox({side, side, side})};
+    Snapshot out{{}, PeriodicBox({side, side, side})};
 
     // One grid of cells at least 2 R_max wide: a particle checks the cells its reach
     // R_i + R_max overlaps.

@@ -4,8 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "jamdem/state/box.hpp"
-#include "jamdem/state/particles.hpp"
+#include "jamdem/state/snapshot.hpp"
 
 namespace jamdem {
 
@@ -29,15 +28,10 @@ struct ParticleKind {
     Species species = 0;
 };
 
-struct RandomPacking {
-    Particles particles;
-    PeriodicBox box;
-};
-
 /// Random sequential insertion without overlaps into a cubic box sized for packing fraction phi,
 /// in the order given (put large particles first); velocity components uniform in
 /// [−speed, speed]. Throws InputError if a particle finds no free spot in `max_attempts`.
-RandomPacking random_packing(const std::vector<ParticleKind>& kinds, double phi, double speed,
+Snapshot random_packing(const std::vector<ParticleKind>& kinds, double phi, double speed,
                              std::uint64_t seed, int max_attempts = 100000);
 
 }  // namespace jamdem
