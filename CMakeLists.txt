@@ -16,6 +16,9 @@ endif()
 find_package(fmt CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(tomlplusplus CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(Threads REQUIRED)
 
 # Warnings and reproducibility flags for every jamdem target. -ffp-contract=off keeps results
 # bit-identical whether or not the compiler would fuse multiply-adds; -fno-math-errno lets sqrt

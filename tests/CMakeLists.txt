@@ -5,10 +5,13 @@ add_executable(jamdem_tests
   physics/collision_test.cpp
   physics/conservation_test.cpp
   physics/derivative_test.cpp
+  protocol/run_test.cpp
+  unit/analysis_test.cpp
   unit/determinism_test.cpp
   unit/hgrid_test.cpp
   unit/initial_packing_test.cpp
   unit/lammps_data_test.cpp
+  unit/lammps_dump_test.cpp
   unit/regime_test.cpp
 )
 target_include_directories(jamdem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -20,3 +23,13 @@ gtest_discover_tests(jamdem_tests DISCOVERY_TIMEOUT 60)
 # The CLI as a user meets it: exit codes and one-line errors.
 add_test(NAME cli.errors_and_exit_codes
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:jamdem>)
+
+# jamdem run: bad configs, kill and resume.
+add_test(NAME cli.run_errors_and_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_test.sh $<TARGET_FILE:jamdem>
+          ${PROJECT_SOURCE_DIR}/configs)
+
+# Every example in configs/ runs (shrunk by overrides to seconds).
+add_test(NAME cli.example_configs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/configs_test.sh $<TARGET_FILE:jamdem>
+          ${PROJECT_SOURCE_DIR}/configs)

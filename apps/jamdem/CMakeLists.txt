@@ -1,7 +1,10 @@
 add_executable(jamdem
+  analyze.cpp
   demo.cpp
+  furnas.cpp
   main.cpp
   regimes.cpp
+  run.cpp
   system_options.cpp
 )
 target_link_libraries(jamdem PRIVATE jamdem::core CLI11::CLI11)

@@ -12,6 +12,9 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     jamdem::cli::add_regimes(app);
     jamdem::cli::add_demo(app);
+    jamdem::cli::add_run(app);
+    jamdem::cli::add_analyze(app);
+    jamdem::cli::add_furnas(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -33,5 +33,29 @@ expect 2 "restitution.*(0, 1\]" -- regimes --restitution 1.5
 expect 2 "--no-such-flag" -- regimes --no-such-flag
 expect 0 "neighbor-list rebuilds" -- demo --particles 200 --steps 2000 --phi-max 0.5
 
+data=$(cd "$(dirname "$0")/../data" && pwd)
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+expect 0 "contacts = 947" -- analyze "$data/lammps_frames.dump.gz" --frame 1
+expect 0 "Z_SL = 2.6400" -- analyze "$data/lammps_frames.dump.gz" --frame 1
+expect 0 "rattlers = 52, Z\* = 6.7581" -- analyze "$data/lammps_scaled.dump"
+expect 0 "frame 1 " -- analyze "$data/lammps_frames.dump.gz" --json "$scratch/a.json"
+if grep -q '"z_network"' "$scratch/a.json" && grep -q '"timestep": 62000' "$scratch/a.json"; then
+    echo "ok: analyze --json wrote the frames"
+else
+    echo "FAIL: analyze --json output lacks the frames"; failures=$((failures + 1))
+fi
+expect 0 "N = 3, phi = 0.001113, contacts = 0" -- analyze "$data/three_spheres.data"
+expect 2 "frame.*\[0, 1\]" -- analyze "$data/lammps_frames.dump.gz" --frame 2
+expect 2 "threshold" -- analyze "$data/lammps_frames.dump.gz" --threshold -1
+expect 2 "stiffness" -- analyze "$data/lammps_frames.dump.gz" --stiffness 0
+printf 'ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n1 1 0.1 0.1 0.1 0.05\n' >"$scratch/cut.dump"
+expect 2 "cut.dump:10: file ends after 1 of 2 atoms" -- analyze "$scratch/cut.dump"
+expect 2 "no_such_file" -- analyze "$data/no_such_file.dump"
+expect 0 "X_S\* = .* = 0.2647, phi = .* = 0.8704" -- furnas
+expect 0 "0.5000    1.2800    0.7805    0.7805" -- furnas --step 0.1
+expect 2 "phi-rcp.*(0, 1)" -- furnas --phi-rcp 1.5
+expect 2 "step.*\[1e-4, 1\]" -- furnas --step 0
+
 echo "$failures failed"
 [ "$failures" -eq 0 ]

@@ -19,6 +19,18 @@ Simulation::Simulation(Particles particles, PeriodicBox box, ContactModel model,
     evaluate_forces(0.0);
 }
 
+Simulation::Simulation(SimulationState state, ContactModel model, SimulationParams params)
+    : particles_(std::move(state.particles)),
+      box_(state.box),
+      model_(std::move(model)),
+      params_(params),
+      neighbors_(params.skin),
+      solid_volume_(solid_volume(particles_)),
+      step_count_(state.step_count),
+      strain_rate_(state.strain_rate) {
+    rebuild_neighbors();
+}
+
 void Simulation::rebuild_neighbors() {
     double smallest = particles_.radius.empty() ? 0.0 : particles_.radius[0];
     for (double r : particles_.radius) smallest = std::min(smallest, r);

@@ -31,9 +31,21 @@ struct SimulationParams {
     double skin = 0.0;       // Verlet skin [m]
 };
 
+/// The dynamic state of a Simulation, enough to continue it bit for bit (checkpoints).
+struct SimulationState {
+    Particles particles;  // forces included: the next half-kick uses them
+    PeriodicBox box;
+    std::uint64_t step_count = 0;
+    double strain_rate = 0.0;  // of the last step
+};
+
 class Simulation {
 public:
+    /// Builds the neighbor list and the initial forces (at rest strain rate).
     Simulation(Particles particles, PeriodicBox box, ContactModel model, SimulationParams params);
+    /// Continues from a saved state without recomputing its forces. Bit-identical to the run
+    /// that saved it if that run called rebuild_neighbors() right before saving.
+    Simulation(SimulationState state, ContactModel model, SimulationParams params);
 
     /// Advances one step under the isotropic true strain rate ε̇ = d ln L / dt [1/s]
     /// (negative compresses).
@@ -53,19 +65,21 @@ public:
     /// step's strain rate, so the dashpot part of the pressure is included). One pair pass.
     Observables observe() const;
 
+    /// Wraps positions, sorts particles spatially and rebuilds the Verlet list now.
+    void rebuild_neighbors();
+    SimulationState state() const { return {particles_, box_, step_count_, strain_rate_}; }
+
 private:
     void evaluate_forces(double strain_rate);
-    /// Sorts the particles spatially (for cache locality), then rebuilds the Verlet list.
-    void rebuild_neighbors();
 
     Particles particles_;
     PeriodicBox box_;
     ContactModel model_;
     SimulationParams params_;
     VerletList neighbors_;
-    double strain_rate_ = 0.0;  // of the last step
     double solid_volume_ = 0.0;
     std::uint64_t step_count_ = 0;
+    double strain_rate_ = 0.0;  // of the last step
 };
 
 }  // namespace jamdem

@@ -4,7 +4,9 @@
 #include <zlib.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 
 #include "jamdem/core/error.hpp"
 
@@ -27,6 +29,24 @@ std::string read_maybe_gzipped(const std::string& path) {
         throw InputError(fmt::format("{}: read error ({})", path, reason));
     }
     return content;
+}
+
+void write_atomically(const std::string& path, const std::string& content) {
+    const std::string temporary = path + ".tmp";
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        out.write(content.data(), static_cast<std::streamsize>(content.size()));
+        out.flush();
+        if (!out) {
+            std::remove(temporary.c_str());
+            throw InputError(fmt::format("{}: cannot write", path));
+        }
+    }
+    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+        const std::string reason = std::strerror(errno);
+        std::remove(temporary.c_str());
+        throw InputError(fmt::format("{}: cannot write ({})", path, reason));
+    }
 }
 
 }  // namespace jamdem

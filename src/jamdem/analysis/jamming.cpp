@@ -1,0 +1,110 @@
+#include "jamdem/analysis/jamming.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "jamdem/core/error.hpp"
+
+namespace jamdem {
+
+namespace {
+
+// Least-squares line p = a φ + b through the points; returns its zero −b/a, or NaN when the
+// slope is not positive (the pressure must rise with φ above jamming).
+double pressure_zero(const std::vector<BranchState>& states, std::size_t first,
+                     std::size_t count) {
+    double mean_phi = 0.0, mean_p = 0.0;
+    for (std::size_t k = first; k < first + count; ++k) {
+        mean_phi += states[k].phi;
+        mean_p += states[k].pressure;
+    }
+    mean_phi /= static_cast<double>(count);
+    mean_p /= static_cast<double>(count);
+    double sxy = 0.0, sxx = 0.0;
+    for (std::size_t k = first; k < first + count; ++k) {
+        sxy += (states[k].phi - mean_phi) * (states[k].pressure - mean_p);
+        sxx += (states[k].phi - mean_phi) * (states[k].phi - mean_phi);
+    }
+    const double slope = sxy / sxx;
+    if (!(slope > 0.0)) return std::nan("");
+    return mean_phi - mean_p / slope;
+}
+
+double median(std::vector<double> values) {
+    const std::size_t mid = values.size() / 2;
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid),
+                     values.end());
+    const double upper = values[mid];
+    if (values.size() % 2 == 1) return upper;
+    return 0.5 * (upper + *std::max_element(values.begin(),
+                                            values.begin() + static_cast<std::ptrdiff_t>(mid)));
+}
+
+}  // namespace
+
+BranchAnalysis analyze_branch(const std::vector<BranchState>& states,
+                              const BranchOptions& options) {
+    for (std::size_t k = 1; k < states.size(); ++k) {
+        JAMDEM_ASSERT(states[k].phi > states[k - 1].phi);
+    }
+    BranchAnalysis out;
+    const auto jammed = [&](const BranchState& s) { return s.n_large > options.unjammed_n_large; };
+    if (states.empty() || !jammed(states.back())) return out;
+
+    // Walk down from the densest state, as the decompression does: φ_J lies between the last
+    // state that still holds a network and the first one that has lost it.
+    std::size_t first_jammed = states.size() - 1;
+    while (first_jammed > 0 && jammed(states[first_jammed - 1])) --first_jammed;
+    const BranchState& at_jamming = states[first_jammed];
+    out.phi_jammed = at_jamming.phi;
+    out.n_large = at_jamming.n_large;
+    out.n_small = at_jamming.n_small;
+    out.z_network = at_jamming.z_network;
+    if (first_jammed == 0) {
+        out.status = JammingStatus::always_jammed;
+        out.phi_j = at_jamming.phi;
+    } else {
+        out.status = JammingStatus::found;
+        out.phi_unjammed = states[first_jammed - 1].phi;
+        out.phi_j = 0.5 * (out.phi_unjammed + out.phi_jammed);
+        out.phi_j_resolution = 0.5 * (out.phi_jammed - out.phi_unjammed);
+    }
+
+    const std::size_t jammed_count = states.size() - first_jammed;
+    out.pressure_points = std::min(options.pressure_fit_points, jammed_count);
+    if (out.pressure_points >= 2) {
+        const double zero = pressure_zero(states, first_jammed, out.pressure_points);
+        out.pressure_fit = std::isfinite(zero);
+        out.phi_j_pressure = out.pressure_fit ? zero : 0.0;
+    }
+
+    // Second transition: the steepest rise of n_S between consecutive jammed states, compared
+    // with what the median slope of the other intervals (the continuous rise) gives over it.
+    const std::size_t intervals = jammed_count - 1;
+    if (intervals < 3) return out;
+    out.second_candidate = true;
+    std::vector<double> slopes(intervals);
+    std::size_t steepest = 0;
+    for (std::size_t k = 0; k < intervals; ++k) {
+        const BranchState& lo = states[first_jammed + k];
+        const BranchState& hi = states[first_jammed + k + 1];
+        slopes[k] = (hi.n_small - lo.n_small) / (hi.phi - lo.phi);
+        if (slopes[k] > slopes[steepest]) steepest = k;
+    }
+    const BranchState& before = states[first_jammed + steepest];
+    const BranchState& after = states[first_jammed + steepest + 1];
+    std::vector<double> others;
+    for (std::size_t k = 0; k < intervals; ++k) {
+        if (k != steepest) others.push_back(slopes[k]);
+    }
+    out.phi_jc = 0.5 * (before.phi + after.phi);
+    out.phi_jc_resolution = 0.5 * (after.phi - before.phi);
+    out.n_small_star = after.n_small;
+    out.second_jump = after.n_small - before.n_small;
+    out.continuous_rise = std::max(0.0, median(others)) * (after.phi - before.phi);
+    out.second_transition = out.second_jump > options.min_jump &&
+                            out.second_jump > options.jump_factor * out.continuous_rise;
+    return out;
+}
+
+}  // namespace jamdem

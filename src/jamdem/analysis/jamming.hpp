@@ -1,0 +1,64 @@
+#pragma once
+/// The two jamming densities along a decompression branch (Petit et al., PRL 125, 215501
+/// (2020)): φ_J, where the large-particle force network vanishes, and φ_J^c, where the small
+/// particles join the already jammed network in a second jump of n_S (the maximum of
+/// ∂n_S/∂φ above φ_J). A pure function of per-state records; the criteria, and when a second
+/// jump counts as "not distinguishable from the continuous rise", are in docs/analysis.md.
+///
+/// Precondition: states sorted by increasing φ, φ strictly increasing.
+#include <cstddef>
+#include <vector>
+
+namespace jamdem {
+
+/// What analyze_branch() needs of one static state.
+struct BranchState {
+    double phi = 0.0;
+    double n_large = 0.0;    // n_L, fraction of large particles in the force network
+    double n_small = 0.0;    // n_S
+    double z_network = 0.0;  // Z* of the non-rattlers
+    double pressure = 0.0;   // any consistent unit, e.g. p·d_L/k_n
+};
+
+struct BranchOptions {
+    double unjammed_n_large = 0.0;  // a state is unjammed when n_L ≤ this (network vanished)
+    std::size_t pressure_fit_points = 5;  // jammed states just above φ_J in the fit p ∝ φ − φ_J
+    double jump_factor = 3.0;  // second jump: Δn_S > jump_factor × the continuous rise over it
+    double min_jump = 0.05;    // and Δn_S > min_jump (an absolute floor against noise)
+};
+
+enum class JammingStatus {
+    found,          // bracketed between two states
+    always_jammed,  // even the loosest state holds a large-particle network
+    never_jammed,   // the densest state has none
+};
+
+struct BranchAnalysis {
+    JammingStatus status = JammingStatus::never_jammed;
+    double phi_j = 0.0;             // midpoint of (phi_unjammed, phi_jammed]; always_jammed:
+                                    // the loosest state, an upper bound
+    double phi_j_resolution = 0.0;  // half the bracket width
+    double phi_unjammed = 0.0;      // densest unjammed state below the network
+    double phi_jammed = 0.0;        // loosest state of the network (first one above φ_J)
+    double n_large = 0.0;           // n_L at phi_jammed (the first jump)
+    double n_small = 0.0;           // n_S at phi_jammed
+    double z_network = 0.0;         // Z* at phi_jammed
+
+    bool pressure_fit = false;      // false: fewer than 2 jammed states or a non-rising fit
+    double phi_j_pressure = 0.0;    // zero of the least-squares line p = a (φ − φ_J)
+    std::size_t pressure_points = 0;
+
+    bool second_transition = false;
+    bool second_candidate = false;  // at least 3 jammed intervals to look for a second jump
+    double phi_jc = 0.0;            // midpoint of the interval of steepest n_S rise
+    double phi_jc_resolution = 0.0; // half that interval's width
+    double n_small_star = 0.0;      // n_S* after the jump (upper end of the interval)
+    double second_jump = 0.0;       // Δn_S over that interval
+    double continuous_rise = 0.0;   // median slope of the other intervals × its width
+};
+
+/// φ_J, its pressure cross-check and the second transition of one branch.
+BranchAnalysis analyze_branch(const std::vector<BranchState>& states,
+                              const BranchOptions& options = {});
+
+}  // namespace jamdem

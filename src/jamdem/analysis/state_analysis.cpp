@@ -1,0 +1,63 @@
+#include "jamdem/analysis/state_analysis.hpp"
+
+#include "jamdem/dynamics/forces.hpp"
+
+namespace jamdem {
+
+StateAnalysis analyze_state(const Snapshot& snapshot, const ContactModel& model,
+                            const StateAnalysisOptions& options) {
+    const Particles& p = snapshot.particles;
+    StateAnalysis out;
+    out.particles = p.size();
+    out.phi = solid_volume(p) / snapshot.box.volume();
+
+    const PairList candidates = contact_candidates(snapshot, options.threshold);
+    const ContactNetwork contacts = find_contacts(snapshot, candidates, options.threshold);
+    out.contacts = contacts.pairs.size();
+    out.by_species = count_by_species(p, contacts);
+
+    const ForceNetwork force_network = remove_rattlers(contacts, options.min_contacts);
+    out.rattlers = p.size() - force_network.size;
+    out.z_network = force_network.size == 0
+                        ? 0.0
+                        : 2.0 * static_cast<double>(force_network.contacts) /
+                              static_cast<double>(force_network.size);
+    out.network.resize(static_cast<std::size_t>(out.by_species.count));
+    for (Index i = 0; i < p.size(); ++i) {
+        SpeciesNetwork& s = out.network[p.species[i]];
+        ++s.particles;
+        s.network += force_network.in_network[i];
+    }
+    for (SpeciesNetwork& s : out.network) {
+        s.fraction = s.particles == 0 ? 0.0
+                                      : static_cast<double>(s.network) /
+                                            static_cast<double>(s.particles);
+    }
+
+    // The pair loop counts every pair with α > 0 (the force law's support), whatever the
+    // contact threshold: the pressure is a property of the forces, not of the network rule.
+    const ForceTotals totals = measure_contacts(model, snapshot.box, options.strain_rate,
+                                                candidates, p);
+    for (Index i = 0; i < p.size(); ++i) {
+        out.kinetic_energy += 0.5 * norm2(p.velocity[i]) / p.inv_mass[i];
+    }
+    out.potential_energy = totals.potential_energy;
+    out.max_relative_overlap = totals.max_relative_overlap;
+    const double volume = snapshot.box.volume();
+    out.virial_pressure = totals.virial / (3.0 * volume);
+    out.pressure = (2.0 * out.kinetic_energy + totals.virial) / (3.0 * volume);
+    out.large_diameter =
+        options.large_diameter > 0.0 ? options.large_diameter : 2.0 * largest_radius(p);
+    out.stiffness = options.stiffness > 0.0 ? options.stiffness : linear_stiffness(model, 0, 0);
+    out.pressure_dimensionless = out.pressure * out.large_diameter / out.stiffness;
+    return out;
+}
+
+BranchState branch_state(const StateAnalysis& state) {
+    auto fraction = [&](std::size_t species) {
+        return species < state.network.size() ? state.network[species].fraction : 0.0;
+    };
+    return {state.phi, fraction(0), fraction(1), state.z_network, state.pressure_dimensionless};
+}
+
+}  // namespace jamdem

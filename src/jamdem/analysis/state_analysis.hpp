@@ -1,0 +1,58 @@
+#pragma once
+/// Everything measured on one static state: contacts and partial contact numbers by species,
+/// the force network after rattler removal, pressure and energies. A pure function of the
+/// snapshot and the contact model (HOOMD's Compute, jax-md's quantity.py): re-running it on a
+/// saved state gives the same numbers. The pressure reuses the engine's one pair loop
+/// (dynamics/forces.hpp, PairMode::measure) on the same candidate list as the contacts.
+///
+/// Preconditions: positions wrapped; the model's table covers every species present.
+#include <vector>
+
+#include "jamdem/analysis/contacts.hpp"
+#include "jamdem/analysis/jamming.hpp"
+#include "jamdem/contact/contact_law.hpp"
+
+namespace jamdem {
+
+struct StateAnalysisOptions {
+    double threshold = 0.0;       // a contact needs overlap α > threshold [m]
+    int min_contacts = 4;         // rattler rule: fewer than d + 1 contacts
+    double large_diameter = 0.0;  // d_L [m] for p·d_L/k_n; 0: twice the largest radius
+    double stiffness = 0.0;       // k_n [N/m] for p·d_L/k_n; 0: the model's linearised L–L value
+    double strain_rate = 0.0;     // isotropic true strain rate [1/s] for the dashpot's affine part
+};
+
+/// Per-species share of the force network.
+struct SpeciesNetwork {
+    std::size_t particles = 0;  // N_n
+    std::size_t network = 0;    // non-rattlers of species n
+    double fraction = 0.0;      // n_n = network / particles (0 for an empty species)
+};
+
+struct StateAnalysis {
+    std::size_t particles = 0;
+    double phi = 0.0;                       // solid volume / box volume
+    std::size_t contacts = 0;               // pairs with α > threshold
+    SpeciesContacts by_species;             // C_nm and Z_nm of all particles
+    std::vector<SpeciesNetwork> network;    // n_L, n_S, ... per species
+    std::size_t rattlers = 0;
+    double z_network = 0.0;                 // Z*: mean contact number of the non-rattlers
+    double pressure = 0.0;                  // (2 E_kin + W) / (3V) [Pa]
+    double virial_pressure = 0.0;           // W / (3V) [Pa], contact forces only
+    double pressure_dimensionless = 0.0;    // pressure · d_L / k_n
+    double potential_energy = 0.0;          // Σ U(α) over overlapping pairs [J]
+    double kinetic_energy = 0.0;            // Σ m v² / 2 of the peculiar velocities [J]
+    double max_relative_overlap = 0.0;      // max α / min(R_i, R_j)
+    double large_diameter = 0.0;            // d_L used [m]
+    double stiffness = 0.0;                 // k_n used [N/m]
+};
+
+/// Measures one state. Throws InputError when the box is too small for the neighbor grid.
+StateAnalysis analyze_state(const Snapshot& snapshot, const ContactModel& model,
+                            const StateAnalysisOptions& options = {});
+
+/// The record analyze_branch() reads: n_L (species 0), n_S (species 1; 0 if absent), Z* and
+/// p·d_L/k_n.
+BranchState branch_state(const StateAnalysis& state);
+
+}  // namespace jamdem

@@ -1,0 +1,80 @@
+#pragma once
+/// Little binary (de)serialisation for checkpoints: raw bytes of trivially copyable values and
+/// vectors of them, strings, in a fixed order. Same machine and build only (no endianness
+/// conversion): a checkpoint is for resuming, not for archiving.
+#include <cstring>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "jamdem/core/error.hpp"
+
+namespace jamdem {
+
+class BinaryWriter {
+public:
+    template <class T>
+    void put(const T& value) {
+        static_assert(std::is_trivially_copyable_v<T>);
+        bytes_.append(reinterpret_cast<const char*>(&value), sizeof(T));
+    }
+    template <class T>
+    void put(const std::vector<T>& values) {
+        static_assert(std::is_trivially_copyable_v<T>);
+        put<std::uint64_t>(values.size());
+        bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+    }
+    void put(const std::string& text) {
+        put<std::uint64_t>(text.size());
+        bytes_.append(text);
+    }
+    const std::string& bytes() const { return bytes_; }
+
+private:
+    std::string bytes_;
+};
+
+class BinaryReader {
+public:
+    /// origin names the data in errors.
+    BinaryReader(std::string bytes, std::string origin)
+        : bytes_(std::move(bytes)), origin_(std::move(origin)) {}
+
+    template <class T>
+    void get(T& value) {
+        static_assert(std::is_trivially_copyable_v<T>);
+        std::memcpy(&value, take(sizeof(T)), sizeof(T));
+    }
+    template <class T>
+    void get(std::vector<T>& values) {
+        std::uint64_t n = 0;
+        get(n);
+        if (n > (bytes_.size() - offset_) / sizeof(T)) fail();
+        values.resize(n);
+        std::memcpy(values.data(), take(n * sizeof(T)), n * sizeof(T));
+    }
+    void get(std::string& text) {
+        std::uint64_t n = 0;
+        get(n);
+        if (n > bytes_.size() - offset_) fail();
+        text.assign(take(n), n);
+    }
+    bool at_end() const { return offset_ == bytes_.size(); }
+
+private:
+    const char* take(std::size_t n) {
+        if (n > bytes_.size() - offset_) fail();
+        const char* p = bytes_.data() + offset_;
+        offset_ += n;
+        return p;
+    }
+    [[noreturn]] void fail() const {
+        throw InputError(origin_ + ": truncated or corrupt; delete it to start the run afresh");
+    }
+
+    std::string bytes_;
+    std::string origin_;
+    std::size_t offset_ = 0;
+};
+
+}  // namespace jamdem

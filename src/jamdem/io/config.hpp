@@ -1,0 +1,23 @@
+#pragma once
+/// TOML ↔ RunConfig. Every key of the file must be known, and every value in range; errors are
+/// InputError with one line naming the file, the key (as section.key) and the allowed range.
+/// `overrides` are "section.key=value" strings (value in TOML syntax) applied over the file,
+/// as the CLI's --set gives them.
+#include <string>
+#include <vector>
+
+#include "jamdem/protocol/run_config.hpp"
+
+namespace jamdem {
+
+/// Reads and validates a config file; path "" gives the defaults (plus overrides).
+RunConfig read_config(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Parses and validates TOML text; `origin` names it in errors.
+RunConfig parse_config(const std::string& text, const std::string& origin,
+                       const std::vector<std::string>& overrides = {});
+
+/// The fully resolved config as TOML, every key written out; parse_config(to_toml(c)) == c.
+std::string to_toml(const RunConfig& config);
+
+}  // namespace jamdem

@@ -1,0 +1,26 @@
+#include "jamdem/protocol/relaxation.hpp"
+
+#include <algorithm>
+
+namespace jamdem {
+
+bool is_static(const Observables& o, std::size_t particles, const RelaxationConfig& config,
+               double energy_scale) {
+    return o.kinetic_energy <= config.kinetic_ratio * o.potential_energy ||
+           o.kinetic_energy <= static_cast<double>(particles) * config.kinetic_floor * energy_scale;
+}
+
+RelaxationResult relax(Simulation& sim, const RelaxationConfig& config, double energy_scale) {
+    RelaxationResult result;
+    const std::size_t n = sim.particles().size();
+    for (;;) {
+        result.final = sim.observe();
+        result.converged = is_static(result.final, n, config, energy_scale);
+        if (result.converged || result.steps >= config.max_steps) return result;
+        const std::uint64_t chunk = std::min(config.check_every, config.max_steps - result.steps);
+        sim.run(chunk);
+        result.steps += chunk;
+    }
+}
+
+}  // namespace jamdem

@@ -1,0 +1,27 @@
+#pragma once
+/// Relaxation to a static state at fixed volume: plain damped dynamics (the drag and dashpots
+/// of the model) until the kinetic energy is negligible. The criterion (RelaxationConfig):
+///   E_kin ≤ kinetic_ratio · E_pot   (a state with a force network), or
+///   E_kin ≤ N · kinetic_floor · k_n d_L²   (a state without one: E_pot ≈ 0),
+/// checked every check_every steps, at most max_steps steps.
+#include <cstdint>
+
+#include "jamdem/dynamics/simulation.hpp"
+#include "jamdem/protocol/run_config.hpp"
+
+namespace jamdem {
+
+struct RelaxationResult {
+    std::uint64_t steps = 0;
+    bool converged = false;
+    Observables final;  // of the relaxed state
+};
+
+/// Relaxes `sim` in place. energy_scale = k_n d_L² [J] sets the absolute floor.
+RelaxationResult relax(Simulation& sim, const RelaxationConfig& config, double energy_scale);
+
+/// Whether `o` satisfies the static criterion.
+bool is_static(const Observables& o, std::size_t particles, const RelaxationConfig& config,
+               double energy_scale);
+
+}  // namespace jamdem

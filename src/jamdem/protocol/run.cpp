@@ -1,0 +1,527 @@
+#include "jamdem/protocol/run.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <filesystem>
+#include <future>
+#include <numbers>
+#include <optional>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "jamdem/core/error.hpp"
+#include "jamdem/io/binary.hpp"
+#include "jamdem/io/config.hpp"
+#include "jamdem/io/snapshot_writer.hpp"
+#include "jamdem/io/text_file.hpp"
+#include "jamdem/protocol/relaxation.hpp"
+#include "jamdem/version.hpp"
+
+namespace jamdem {
+
+namespace fs = std::filesystem;
+
+ResolvedRun resolve_run(const RunConfig& config) {
+    const SystemConfig& sys = config.system;
+    const Material& mat = config.material;
+    ResolvedRun r;
+    if (sys.large_particles > 0) {
+        r.large = sys.large_particles;
+        const double per_large = sys.size_ratio >= 1.0 || sys.x_small <= 0.0
+                                     ? 0.0
+                                     : sys.x_small / (1.0 - sys.x_small) / std::pow(sys.size_ratio, 3);
+        r.small = static_cast<std::size_t>(std::llround(static_cast<double>(r.large) * per_large));
+    } else {
+        const BidisperseCounts c = bidisperse_counts(sys.particles, sys.size_ratio, sys.x_small);
+        r.large = c.large;
+        r.small = c.small;
+    }
+    if (r.large + r.small < 2) {
+        throw InputError("system.particles: the run needs at least 2 particles");
+    }
+    r.x_small = small_volume_fraction(r.large, r.small, sys.size_ratio);
+    const double large_mass = mat.density * Particles::sphere_volume(mat.large_radius);
+    r.species_mass = {r.large > 0 ? large_mass : 0.0,
+                      r.small > 0 ? large_mass * std::pow(sys.size_ratio, 3) : 0.0};
+    r.model = make_contact_model(mat, r.species_mass);
+    r.regimes = pair_regimes(r.model, r.species_mass, mat.drag);
+    r.time_step = config.dynamics.time_step > 0.0 ? config.dynamics.time_step
+                                                  : default_time_step(r.regimes);
+    check_time_step(r.time_step, r.regimes, "dynamics.time_step");
+    const double smallest_radius = r.small > 0 ? mat.large_radius * sys.size_ratio : mat.large_radius;
+    r.skin = config.dynamics.skin > 0.0 ? config.dynamics.skin : 0.5 * 2.0 * smallest_radius;
+    // Regimes are listed large-large first; with no large particles the first row is small-small.
+    r.reference_contact_time = r.regimes.front().contact_time;
+    r.energy_scale = mat.stiffness * 4.0 * mat.large_radius * mat.large_radius;
+
+    // The densest box must still hold the minimum-image convention of the neighbor search.
+    const double solid = static_cast<double>(r.large) * Particles::sphere_volume(mat.large_radius) +
+                         static_cast<double>(r.small) *
+                             Particles::sphere_volume(mat.large_radius * sys.size_ratio);
+    const double side = std::cbrt(solid / config.protocol.phi_max);
+    const double needed = 2.0 * (2.0 * (r.large > 0 ? mat.large_radius : smallest_radius) + r.skin);
+    if (side <= needed) {
+        throw InputError(fmt::format(
+            "system.particles: {} large and {} small spheres make a box of {:.3g} large "
+            "diameters at protocol.phi_max; at least {:.3g} are needed: use more particles",
+            r.large, r.small, side / (2.0 * mat.large_radius), needed / (2.0 * mat.large_radius)));
+    }
+    return r;
+}
+
+namespace {
+
+enum class Phase : std::uint32_t { compress = 0, relax_max = 1, decompress = 2, done = 3 };
+
+const char* phase_name(Phase p) {
+    switch (p) {
+        case Phase::compress: return "compress";
+        case Phase::relax_max: return "relax at phi_max";
+        case Phase::decompress: return "decompress";
+        case Phase::done: return "done";
+    }
+    return "?";
+}
+
+// Where the branch is; checkpointed as raw bytes.
+struct Cursor {
+    Phase phase = Phase::compress;
+    std::uint64_t phase_steps = 0;       // steps of the current phase or segment so far
+    std::uint64_t phase_total = 0;       // steps the current phase or segment takes
+    double start_log_length = 0.0;       // ln L_x when the phase or segment began
+    double target_log_length = 0.0;      // ln L_x at its end
+    std::uint64_t segment = 0;           // decompression segment, 1-based
+    double wall_seconds = 0.0;           // accumulated over sessions
+};
+static_assert(std::is_trivially_copyable_v<Cursor>);
+
+constexpr std::uint64_t kCheckpointMagic = 0x314b43444d414a;  // "JAMDCK1"
+
+std::string comparable(RunConfig c) {
+    // Thread count and directory do not change results; everything else must match to resume.
+    c.output.threads = 0;
+    c.output.directory = "";
+    return to_toml(c);
+}
+
+std::string timeseries_header() {
+    return "step,time,phase,phi,pressure,kinetic_energy,potential_energy,contacts,"
+           "max_relative_overlap\n";
+}
+
+class Driver {
+public:
+    Driver(const RunConfig& config, ResolvedRun resolved,
+           const std::function<void(const RunProgress&)>& report)
+        : config_(config), resolved_(std::move(resolved)), report_(report),
+          dir_(config.output.directory) {
+        workers_ = config.output.threads > 0
+                       ? config.output.threads
+                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
+        min_radius_ = resolved_.small > 0 ? config.material.large_radius * config.system.size_ratio
+                                          : config.material.large_radius;
+    }
+
+    RunOutcome execute();
+
+private:
+    SimulationParams params() const {
+        return {resolved_.time_step, config_.material.drag, resolved_.skin};
+    }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+    void prepare_directory(RunOutcome& outcome);
+    void start_fresh();
+    void load_checkpoint();
+    void write_checkpoint();
+    void write_summary();
+
+    void begin_compression();
+    /// Starts decompression segment `segment`; false when its end would fall below φ_end.
+    bool begin_segment(std::uint64_t segment);
+    void advance_schedule();  // one step of a compression or decompression schedule
+    void sample_state(std::uint64_t index);
+    void collect(bool wait_all);
+    void after_step();
+    void check_health(const Observables& o) const;
+
+    const RunConfig& config_;
+    ResolvedRun resolved_;
+    const std::function<void(const RunProgress&)>& report_;
+    fs::path dir_;
+    int workers_ = 1;
+    double min_radius_ = 0.0;
+
+    std::optional<Simulation> sim_;
+    Cursor cursor_;
+    std::string timeseries_;
+    std::vector<StaticState> states_;
+    std::deque<std::future<StaticState>> pending_;
+    std::chrono::steady_clock::time_point session_start_ = std::chrono::steady_clock::now();
+    double session_wall_at_load_ = 0.0;
+    std::chrono::steady_clock::time_point last_report_ = session_start_;
+    std::uint64_t last_report_step_ = 0;
+};
+
+void Driver::prepare_directory(RunOutcome& outcome) {
+    std::error_code ec;
+    const bool existed = fs::exists(dir_, ec);
+    if (existed && fs::exists(dir_ / "checkpoint.bin")) {
+        load_checkpoint();
+        outcome.resumed = true;
+        outcome.already_complete = cursor_.phase == Phase::done;
+        return;
+    }
+    if (existed && !fs::is_empty(dir_, ec)) {
+        // A run killed before its first checkpoint leaves only its config: start it again.
+        const bool same_run_unstarted =
+            fs::exists(dir_ / "config.toml") &&
+            comparable(read_config(path("config.toml"))) == comparable(config_);
+        if (!same_run_unstarted) {
+            throw InputError(fmt::format("output.directory = {}: exists and holds no resumable "
+                                         "run of this configuration; choose another directory",
+                                         dir_.string()));
+        }
+    }
+    fs::create_directories(dir_ / "snapshots", ec);
+    if (ec) {
+        throw InputError(fmt::format("output.directory = {}: cannot create ({})", dir_.string(),
+                                     ec.message()));
+    }
+    try {
+        write_atomically(path("config.toml"), to_toml(config_));
+    } catch (const InputError&) {
+        if (!existed) fs::remove_all(dir_, ec);
+        throw;
+    }
+    start_fresh();
+}
+
+void Driver::start_fresh() {
+    const Material& mat = config_.material;
+    std::vector<ParticleKind> kinds;
+    kinds.insert(kinds.end(), resolved_.large, {mat.large_radius, mat.density, 0});
+    kinds.insert(kinds.end(), resolved_.small,
+                 {mat.large_radius * config_.system.size_ratio, mat.density, 1});
+    Snapshot start = random_packing(kinds, config_.protocol.initial_phi,
+                                    config_.protocol.initial_speed, config_.system.seed);
+    sim_.emplace(std::move(start.particles), start.box, resolved_.model, params());
+    timeseries_ = timeseries_header();
+    begin_compression();
+}
+
+void Driver::begin_compression() {
+    const ProtocolConfig& p = config_.protocol;
+    cursor_.phase = Phase::compress;
+    cursor_.phase_steps = 0;
+    cursor_.start_log_length = std::log(sim_->box().lengths().x);
+    cursor_.target_log_length = cursor_.start_log_length -
+                                std::log(p.phi_max / sim_->packing_fraction()) / 3.0;
+    const double duration = std::log(p.phi_max / sim_->packing_fraction()) *
+                            resolved_.reference_contact_time / p.compression_rate;
+    cursor_.phase_total = static_cast<std::uint64_t>(std::ceil(duration / resolved_.time_step));
+}
+
+bool Driver::begin_segment(std::uint64_t segment) {
+    const ProtocolConfig& p = config_.protocol;
+    const double phi_from = p.phi_max - static_cast<double>(segment - 1) * p.delta_phi;
+    const double phi_to = p.phi_max - static_cast<double>(segment) * p.delta_phi;
+    if (phi_to < p.phi_end - 1e-12) return false;
+    cursor_.segment = segment;
+    cursor_.phase_steps = 0;
+    cursor_.start_log_length = std::log(sim_->box().lengths().x);
+    cursor_.target_log_length = cursor_.start_log_length + std::log(phi_from / phi_to) / 3.0;
+    const double duration =
+        std::log(phi_from / phi_to) * resolved_.reference_contact_time / p.decompression_rate;
+    cursor_.phase_total =
+        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(duration / resolved_.time_step)));
+    return true;
+}
+
+void Driver::advance_schedule() {
+    const double x = static_cast<double>(cursor_.phase_steps + 1) /
+                     static_cast<double>(cursor_.phase_total);
+    const double shape = cursor_.phase == Phase::compress && config_.protocol.ramp == Ramp::cosine
+                             ? 0.5 * (1.0 - std::cos(std::numbers::pi * x))
+                             : x;
+    const double target = cursor_.start_log_length +
+                          (cursor_.target_log_length - cursor_.start_log_length) * shape;
+    const double strain_rate =
+        (target - std::log(sim_->box().lengths().x)) / resolved_.time_step;
+    sim_->step(strain_rate);
+    ++cursor_.phase_steps;
+    after_step();
+}
+
+void Driver::after_step() {
+    const std::uint64_t step = sim_->step_count();
+    const bool series = step % config_.output.timeseries_every == 0;
+    const bool health = step % config_.health.check_every == 0;
+    if (series || health) {
+        const Observables o = sim_->observe();
+        check_health(o);
+        if (series) {
+            timeseries_ += fmt::format("{},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{},{:.17g}\n",
+                                       step, static_cast<double>(step) * resolved_.time_step,
+                                       static_cast<int>(cursor_.phase), o.packing_fraction,
+                                       o.pressure, o.kinetic_energy, o.potential_energy,
+                                       o.contacts, o.max_relative_overlap);
+        }
+    }
+    if (step % config_.output.checkpoint_every == 0) write_checkpoint();
+    if (report_ && step % 500 == 0) {
+        const auto now = std::chrono::steady_clock::now();
+        const double since = std::chrono::duration<double>(now - last_report_).count();
+        if (since >= 0.5) {
+            RunProgress p;
+            p.phase = phase_name(cursor_.phase);
+            p.phi = sim_->packing_fraction();
+            p.steps_per_second = static_cast<double>(step - last_report_step_) / since;
+            p.states = states_.size() + pending_.size();
+            const ProtocolConfig& pc = config_.protocol;
+            const double phi = p.phi;
+            double remaining_time = 0.0;  // simulated, of compression and decompression
+            if (cursor_.phase == Phase::compress) {
+                remaining_time += static_cast<double>(cursor_.phase_total - cursor_.phase_steps) *
+                                  resolved_.time_step;
+                remaining_time += std::log(pc.phi_max / pc.phi_end) *
+                                  resolved_.reference_contact_time / pc.decompression_rate;
+            } else {
+                remaining_time += std::log(phi / pc.phi_end) * resolved_.reference_contact_time /
+                                  pc.decompression_rate;
+            }
+            p.eta_seconds = remaining_time / resolved_.time_step / p.steps_per_second;
+            report_(p);
+            last_report_ = now;
+            last_report_step_ = step;
+        }
+    }
+}
+
+void Driver::check_health(const Observables& o) const {
+    const Particles& p = sim_->particles();
+    const std::uint64_t step = sim_->step_count();
+    if (!std::isfinite(o.kinetic_energy) || !std::isfinite(o.potential_energy)) {
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const Vec3& r = p.position[i];
+            const Vec3& v = p.velocity[i];
+            if (!std::isfinite(r.x + r.y + r.z + v.x + v.y + v.z)) {
+                throw SimulationError(fmt::format(
+                    "step {}: particle {} has a non-finite position or velocity; lower "
+                    "dynamics.time_step (now {:.4g} s) or the rates",
+                    step, p.tag[i] + 1, resolved_.time_step));
+            }
+        }
+        throw SimulationError(fmt::format("step {}: non-finite energy", step));
+    }
+    if (o.max_relative_overlap > config_.health.max_relative_overlap) {
+        throw SimulationError(fmt::format(
+            "step {}: an overlap reached {:.3g} of the smaller radius (limit "
+            "health.max_relative_overlap = {}) at φ = {:.4f}; compress more slowly "
+            "(protocol.compression_rate) or lower protocol.phi_max",
+            step, o.max_relative_overlap, config_.health.max_relative_overlap,
+            o.packing_fraction));
+    }
+    const double blow_up = static_cast<double>(p.size()) * config_.material.stiffness *
+                           std::pow(0.1 * min_radius_, 2);
+    if (o.kinetic_energy > blow_up) {
+        throw SimulationError(fmt::format(
+            "step {}: kinetic energy {:.4g} J exceeds N k_n (0.1 r_min)² = {:.4g} J: the "
+            "integration is unstable; lower dynamics.time_step (now {:.4g} s)",
+            step, o.kinetic_energy, blow_up, resolved_.time_step));
+    }
+}
+
+void Driver::sample_state(std::uint64_t index) {
+    while (pending_.size() >= static_cast<std::size_t>(workers_)) {
+        states_.push_back(pending_.front().get());
+        pending_.pop_front();
+    }
+    auto job = [this, index, copy = *sim_]() mutable {
+        const RelaxationResult r = relax(copy, config_.relaxation, resolved_.energy_scale);
+        StaticState s;
+        s.index = index;
+        s.branch_step = copy.step_count() - r.steps;
+        s.phi = r.final.packing_fraction;
+        s.pressure = r.final.pressure;
+        s.pressure_scaled = r.final.pressure * 2.0 * config_.material.large_radius /
+                            config_.material.stiffness;
+        s.kinetic_energy = r.final.kinetic_energy;
+        s.potential_energy = r.final.potential_energy;
+        s.contacts = r.final.contacts;
+        s.contact_number =
+            2.0 * static_cast<double>(r.final.contacts) / static_cast<double>(copy.particles().size());
+        s.relaxation_steps = r.steps;
+        s.converged = r.converged;
+        const auto every = config_.output.snapshot_every;
+        if (every > 0 && index % every == 0) {
+            const Snapshot snap{copy.particles(), copy.box()};
+            const std::string stem = path(fmt::format("snapshots/state_{:04d}", index));
+            write_atomically(stem + ".dump", lammps_dump_text(snap, copy.step_count()));
+            write_atomically(stem + ".vtk", vtk_text(snap));
+        }
+        return s;
+    };
+    pending_.push_back(std::async(std::launch::async, std::move(job)));
+}
+
+void Driver::collect(bool wait_all) {
+    while (!pending_.empty() &&
+           (wait_all || pending_.front().wait_for(std::chrono::seconds(0)) ==
+                            std::future_status::ready)) {
+        states_.push_back(pending_.front().get());
+        pending_.pop_front();
+    }
+}
+
+void Driver::write_checkpoint() {
+    collect(/*wait_all=*/true);
+    sim_->rebuild_neighbors();  // the resumed run rebuilds here too: same list, same bits
+    const double wall = session_wall_at_load_ +
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                      session_start_).count();
+    cursor_.wall_seconds = wall;
+    std::string states_csv = static_state_csv_header();
+    for (const auto& s : states_) states_csv += static_state_csv_row(s);
+    write_atomically(path("timeseries.csv"), timeseries_);
+    write_atomically(path("states.csv"), states_csv);
+
+    const SimulationState st = sim_->state();
+    BinaryWriter w;
+    w.put(kCheckpointMagic);
+    w.put(comparable(config_));
+    w.put(cursor_);
+    w.put(st.step_count);
+    w.put(st.strain_rate);
+    w.put(st.box.lengths());
+    w.put(st.particles.position);
+    w.put(st.particles.velocity);
+    w.put(st.particles.force);
+    w.put(st.particles.radius);
+    w.put(st.particles.inv_mass);
+    w.put(st.particles.species);
+    w.put(st.particles.tag);
+    w.put(timeseries_);
+    w.put(states_);
+    write_atomically(path("checkpoint.bin"), w.bytes());
+}
+
+void Driver::load_checkpoint() {
+    const std::string origin = path("checkpoint.bin");
+    BinaryReader r(read_maybe_gzipped(origin), origin);
+    std::uint64_t magic = 0;
+    r.get(magic);
+    if (magic != kCheckpointMagic) throw InputError(origin + ": not a jamdem checkpoint");
+    std::string stored;
+    r.get(stored);
+    if (stored != comparable(config_)) {
+        throw InputError(fmt::format(
+            "output.directory = {}: holds a run with a different configuration (see its "
+            "config.toml); use another directory or the same configuration to resume",
+            dir_.string()));
+    }
+    SimulationState st;
+    Vec3 lengths;
+    r.get(cursor_);
+    r.get(st.step_count);
+    r.get(st.strain_rate);
+    r.get(lengths);
+    st.box = PeriodicBox(lengths);
+    r.get(st.particles.position);
+    r.get(st.particles.velocity);
+    r.get(st.particles.force);
+    r.get(st.particles.radius);
+    r.get(st.particles.inv_mass);
+    r.get(st.particles.species);
+    r.get(st.particles.tag);
+    r.get(timeseries_);
+    r.get(states_);
+    if (!r.at_end()) throw InputError(origin + ": trailing data; delete it to start afresh");
+    session_wall_at_load_ = cursor_.wall_seconds;
+    sim_.emplace(std::move(st), resolved_.model, params());
+    last_report_step_ = sim_->step_count();
+}
+
+void Driver::write_summary() {
+    nlohmann::ordered_json j;
+    j["program"] = "jamdem";
+    j["version"] = std::string(version);
+    j["complete"] = true;
+    j["seed"] = config_.system.seed;
+    j["system"] = {{"large_particles", resolved_.large},
+                   {"small_particles", resolved_.small},
+                   {"size_ratio", config_.system.size_ratio},
+                   {"x_small_requested", config_.system.x_small},
+                   {"x_small", resolved_.x_small}};
+    j["time_step"] = resolved_.time_step;
+    j["skin"] = resolved_.skin;
+    j["reference_contact_time"] = resolved_.reference_contact_time;
+    for (const auto& reg : resolved_.regimes) {
+        const char* names = "LS";
+        j["regimes"].push_back({{"pair", std::string{names[reg.a], names[reg.b]}},
+                                {"reduced_mass", reg.reduced_mass},
+                                {"damping_over_critical", reg.damping / reg.critical_damping},
+                                {"overdamped", reg.overdamped},
+                                {"contact_time", reg.contact_time},
+                                {"restitution", reg.restitution}});
+    }
+    j["steps"] = sim_->step_count();
+    std::size_t converged = 0;
+    for (const auto& s : states_) converged += s.converged ? 1 : 0;
+    j["static_states"] = {{"count", states_.size()}, {"converged", converged}};
+    j["wall_seconds"] = cursor_.wall_seconds;
+    write_atomically(path("summary.json"), j.dump(2) + "\n");
+}
+
+RunOutcome Driver::execute() {
+    RunOutcome outcome;
+    prepare_directory(outcome);
+    if (outcome.already_complete) {
+        outcome.states = states_;
+        outcome.wall_seconds = cursor_.wall_seconds;
+        return outcome;
+    }
+    while (cursor_.phase != Phase::done) {
+        switch (cursor_.phase) {
+            case Phase::compress:
+                while (cursor_.phase_steps < cursor_.phase_total) advance_schedule();
+                cursor_.phase = Phase::relax_max;
+                write_checkpoint();
+                break;
+            case Phase::relax_max:
+                relax(*sim_, config_.relaxation, resolved_.energy_scale);
+                sample_state(0);
+                cursor_.phase = begin_segment(1) ? Phase::decompress : Phase::done;
+                write_checkpoint();
+                break;
+            case Phase::decompress:
+                while (cursor_.phase_steps < cursor_.phase_total) advance_schedule();
+                sample_state(cursor_.segment);
+                collect(/*wait_all=*/false);
+                if (!begin_segment(cursor_.segment + 1)) {
+                    cursor_.phase = Phase::done;
+                    write_checkpoint();
+                }
+                break;
+            case Phase::done:
+                break;
+        }
+    }
+    write_summary();
+    outcome.states = states_;
+    outcome.wall_seconds = cursor_.wall_seconds;
+    return outcome;
+}
+
+}  // namespace
+
+RunOutcome execute_run(const RunConfig& config,
+                       const std::function<void(const RunProgress&)>& report) {
+    Driver driver(config, resolve_run(config), report);
+    return driver.execute();
+}
+
+}  // namespace jamdem

@@ -1,0 +1,59 @@
+#pragma once
+/// One run = one packing: (δ, X_S, N, seed) → a decompression branch of static states, in a run
+/// directory. Phases (docs/protocol.md):
+///   1. random start: overlap-free random insertion at φ_0, large spheres first;
+///   2. compression: affine isotropic box deformation every step to φ_max, at a constant true
+///      strain rate or along a cosine ramp; then relaxation at φ_max;
+///   3. decompression at a constant true strain rate to φ_end, in segments of Δφ;
+///   4. at φ_max and at the end of every segment a copy of the state is relaxed at fixed volume
+///      (on a worker thread) and measured; the branch itself continues untouched.
+/// Checkpoints every output.checkpoint_every steps and at phase ends; running again on the same
+/// directory resumes from the last one and gives bit-identical results.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "jamdem/contact/regime.hpp"
+#include "jamdem/protocol/run_config.hpp"
+#include "jamdem/protocol/static_state.hpp"
+
+namespace jamdem {
+
+/// Quantities derived once from a RunConfig (checked: throws InputError).
+struct ResolvedRun {
+    std::size_t large = 0;
+    std::size_t small = 0;
+    double x_small = 0.0;            // realised after rounding
+    std::vector<double> species_mass;
+    ContactModel model;
+    std::vector<PairRegime> regimes;
+    double time_step = 0.0;          // [s]
+    double skin = 0.0;               // [m]
+    double reference_contact_time = 0.0;  // t_c of the pair of the largest species present [s]
+    double energy_scale = 0.0;       // k_n d_L² [J]
+};
+
+ResolvedRun resolve_run(const RunConfig& config);
+
+/// What a progress line shows.
+struct RunProgress {
+    std::string phase;
+    double phi = 0.0;
+    double steps_per_second = 0.0;
+    double eta_seconds = 0.0;   // of the whole run; < 0 when unknown
+    std::size_t states = 0;     // static states measured so far
+};
+
+struct RunOutcome {
+    bool resumed = false;
+    bool already_complete = false;
+    std::vector<StaticState> states;
+    double wall_seconds = 0.0;
+};
+
+/// Runs (or resumes, or reports as complete) the run of `config` in config.output.directory.
+RunOutcome execute_run(const RunConfig& config,
+                       const std::function<void(const RunProgress&)>& report = {});
+
+}  // namespace jamdem

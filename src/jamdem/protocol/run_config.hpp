@@ -1,0 +1,74 @@
+#pragma once
+/// RunConfig: everything one run needs, as plain aggregates that map one-to-one onto the TOML
+/// input ([system], [material], [protocol], [relaxation], [output]). Defaults are the paper's
+/// parameters (Petit et al. 2020) and the protocol choices documented in docs/protocol.md.
+/// io/config.hpp reads and writes it; validate() there checks every range.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "jamdem/protocol/bidisperse.hpp"
+
+namespace jamdem {
+
+enum class Ramp { constant, cosine };
+
+struct SystemConfig {
+    std::size_t particles = 6000;     // N, total; ignored when large_particles > 0
+    std::size_t large_particles = 0;  // N_L fixed instead of N (finite-size studies)
+    double size_ratio = 1.0;          // δ = r_S / r_L, (0, 1]
+    double x_small = 0.0;             // X_S, [0, 1]
+    std::uint64_t seed = 1;
+};
+
+struct DynamicsConfig {
+    double time_step = 0.0;  // [s]; 0 = t_c/50 of the fastest pair (contact/regime.hpp)
+    double skin = 0.0;       // Verlet skin [m]; 0 = 0.5 d_S, as in the LAMMPS peer scripts
+};
+
+struct ProtocolConfig {
+    double initial_phi = 0.3;          // φ_0 of the random start
+    double initial_speed = 0.01;       // [m/s], velocity components uniform in ±this
+    double phi_max = 0.85;             // end of compression
+    double compression_rate = 1e-3;    // |d ln V| per large-large contact time t_c,LL
+    Ramp ramp = Ramp::constant;        // constant true strain rate, or a cosine ramp
+    double decompression_rate = 1e-4;  // |d ln V| per t_c,LL
+    double phi_end = 0.55;             // end of decompression
+    double delta_phi = 0.002;          // spacing of static states on the decompression branch
+};
+
+/// When a state counts as static (relaxed at fixed volume): E_kin ≤ kinetic_ratio · E_pot, or
+/// E_kin per particle ≤ kinetic_floor · k_n d_L² for states without a network; checked every
+/// check_every steps, giving up after max_steps (recorded as not converged).
+struct RelaxationConfig {
+    double kinetic_ratio = 1e-6;
+    double kinetic_floor = 1e-16;
+    std::uint64_t max_steps = 200000;
+    std::uint64_t check_every = 100;
+};
+
+struct OutputConfig {
+    std::string directory = "run";
+    std::uint64_t timeseries_every = 2000;   // steps between time-series rows
+    std::uint64_t checkpoint_every = 500000;  // steps between checkpoints (also at phase ends)
+    std::uint64_t snapshot_every = 10;       // every k-th static state gets a snapshot (0: none)
+    int threads = 0;                         // relaxation workers; 0 = hardware threads − 1, ≥ 1
+};
+
+/// Limits that stop a run going wrong (SimulationError with particle, step and advice).
+struct HealthConfig {
+    double max_relative_overlap = 0.9;  // α / min(R_i, R_j); φ_max = 0.85 reaches 0.4-0.6
+    std::uint64_t check_every = 1000;   // steps
+};
+
+struct RunConfig {
+    SystemConfig system;
+    Material material;
+    DynamicsConfig dynamics;
+    ProtocolConfig protocol;
+    RelaxationConfig relaxation;
+    HealthConfig health;
+    OutputConfig output;
+};
+
+}  // namespace jamdem

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# `jamdem run` as a user meets it: bad configs exit 2 with one line and leave no output; a run
+# killed mid-way resumes to results identical, byte for byte, to an uninterrupted run.
+set -u
+jamdem=$1
+configs=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+bad() {  # bad PATTERN -- ARGS...: exit 2, one line matching PATTERN, no run directory
+    local pattern=$1
+    shift 2
+    rm -rf "$work/out"
+    local out rc
+    out=$("$jamdem" run -q -o "$work/out" "$@" 2>&1 >/dev/null)
+    rc=$?
+    [ "$rc" -eq 2 ] || fail "run $* exited $rc, expected 2: $out"
+    [ "$(wc -l <<<"$out")" -eq 1 ] || fail "run $*: error is not one line: $out"
+    grep -q -- "$pattern" <<<"$out" || fail "run $*: '$out' lacks '$pattern'"
+    [ ! -e "$work/out" ] || fail "run $* left output behind"
+    echo "ok: bad input $* -> $out"
+}
+
+printf '[system]\nsizeratio = 0.5\n' > "$work/unknown.toml"
+bad "system.sizeratio" -- "$work/unknown.toml"
+bad "system.size_ratio.*(0, 1\]" -- --set system.size_ratio=0
+bad "system.size_ratio.*(0, 1\]" -- --set system.size_ratio=1.2
+bad "system.x_small.*\[0, 1\]" -- --set system.x_small=1.5
+bad "protocol.phi_max.*initial_phi" -- --set protocol.phi_max=0.25
+bad "system.particles.*\[2," -- --set system.particles=1
+bad "material.stiffness" -- --set material.stiffness=-1e5
+bad "no_such.toml" -- "$work/no_such.toml"
+touch "$work/a_file"
+rm -rf "$work/out"
+out=$("$jamdem" run -q -o "$work/a_file/run" 2>&1 >/dev/null); rc=$?
+[ "$rc" -eq 2 ] && [ "$(wc -l <<<"$out")" -eq 1 ] && grep -q "output.directory" <<<"$out" \
+    && echo "ok: unwritable output -> $out" || fail "unwritable output: rc $rc: $out"
+
+# Kill and resume: the same small run, once straight through, once killed after a checkpoint.
+args=(-q "$configs/monodisperse_small.toml" --set system.particles=300
+      --set output.checkpoint_every=3000 --set protocol.phi_end=0.62)
+"$jamdem" run "${args[@]}" -o "$work/straight" >/dev/null || fail "straight run failed"
+"$jamdem" run "${args[@]}" -o "$work/killed" >/dev/null &
+pid=$!
+for _ in $(seq 1 600); do
+    [ -f "$work/killed/checkpoint.bin" ] && grep -q "^[0-9]" "$work/killed/states.csv" 2>/dev/null && break
+    sleep 0.05
+done
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+[ -f "$work/killed/summary.json" ] && fail "the run finished before it could be killed"
+out=$("$jamdem" run "${args[@]}" -o "$work/killed")
+grep -q "resumed" <<<"$out" || fail "second run did not resume: $out"
+cmp -s <(grep -v '^directory' "$work/straight/config.toml") <(grep -v '^directory' "$work/killed/config.toml") \
+    || fail "config.toml differs beyond output.directory"
+for f in states.csv timeseries.csv; do
+    cmp -s "$work/straight/$f" "$work/killed/$f" && echo "ok: $f identical after kill and resume" \
+        || fail "$f differs after kill and resume"
+done
+for f in "$work/straight/snapshots/"*; do
+    cmp -s "$f" "$work/killed/snapshots/$(basename "$f")" || fail "snapshot $(basename "$f") differs"
+done
+out=$("$jamdem" run "${args[@]}" -o "$work/killed")
+grep -q "already complete" <<<"$out" || fail "third run did not report completion: $out"
+
+# A different configuration must not resume someone else's run.
+out=$("$jamdem" run -q "$configs/monodisperse_small.toml" -o "$work/killed" 2>&1 >/dev/null); rc=$?
+[ "$rc" -eq 2 ] && grep -q "different configuration" <<<"$out" && echo "ok: foreign run refused" \
+    || fail "foreign config: rc $rc: $out"
+
+echo "$failures failed"
+[ "$failures" -eq 0 ]
