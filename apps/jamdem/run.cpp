@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "commands.hpp"
+#include "jamdem/io/analysis_report.hpp"
 #include "jamdem/io/config.hpp"
 #include "jamdem/protocol/run.hpp"
 
@@ -55,6 +56,7 @@ void run_command(const RunOptions& options) {
     if (outcome.already_complete) {
         fmt::print("run in {} is already complete ({} static states)\n", config.output.directory,
                    outcome.states.size());
+        fmt::print("{}", format_branch(outcome.branch));
         return;
     }
     std::size_t converged = 0;
@@ -62,6 +64,7 @@ void run_command(const RunOptions& options) {
     fmt::print("{} {} static states ({} converged) in {}; results in {}/\n",
                outcome.resumed ? "resumed and finished:" : "finished:", outcome.states.size(),
                converged, clock(outcome.wall_seconds), config.output.directory);
+    fmt::print("{}", format_branch(outcome.branch));
 }
 
 }  // namespace

@@ -34,20 +34,25 @@ TEST(Run, MonodisperseBranchJamsNearPointSixFour) {
     fs::remove_all(dir);
     const RunOutcome outcome = execute_run(small_monodisperse(dir.string()));
     ASSERT_GE(outcome.states.size(), 30u);
-    // Highest φ without contacts and lowest φ with a network bracket φ_J.
-    double lowest_jammed = 1.0, highest_free = 0.0;
+    const BranchAnalysis& b = outcome.branch;
+    ASSERT_EQ(b.status, JammingStatus::found);
+    std::printf("monodisperse N = 500: φ_J = %.4f ± %.4f (pressure fit %.4f), Z* = %.3f\n",
+                b.phi_j, b.phi_j_resolution, b.phi_j_pressure, b.z_network);
+    EXPECT_GT(b.phi_j, 0.62);
+    EXPECT_LT(b.phi_j, 0.67);
+    EXPECT_NEAR(b.phi_j_pressure, b.phi_j, 0.01);
+    // The non-rattler fraction jumps from 0 to nearly 1; Z* is at least isostatic (6).
     for (const StaticState& s : outcome.states) {
-        if (s.contact_number > 4.0) lowest_jammed = std::min(lowest_jammed, s.phi);
-        if (s.contact_number < 0.1) highest_free = std::max(highest_free, s.phi);
+        if (s.phi < b.phi_j) {
+            EXPECT_EQ(s.n_large, 0.0) << "φ = " << s.phi;
+        }
+        if (s.phi > b.phi_j + 0.01) {
+            EXPECT_GT(s.n_large, 0.9) << "φ = " << s.phi;
+        }
+        if (s.n_large > 0.0) {
+            EXPECT_GE(s.z_network, 6.0) << "φ = " << s.phi;
+        }
     }
-    std::printf("monodisperse N = 500: jammed down to φ = %.4f, free from φ = %.4f\n",
-                lowest_jammed, highest_free);
-    EXPECT_GT(lowest_jammed, 0.62);
-    EXPECT_LT(lowest_jammed, 0.67);
-    EXPECT_LT(highest_free, lowest_jammed);
-    EXPECT_GT(highest_free, lowest_jammed - 0.01) << "the drop should be a jump";
-    // Above jamming: the mean contact number of a frictionless packing exceeds 6 (isostatic).
-    EXPECT_GT(outcome.states.front().contact_number, 6.0);
     EXPECT_TRUE(fs::exists(dir / "summary.json"));
     fs::remove_all(dir);
 }

@@ -12,6 +12,7 @@
 
 #include "jamdem/dynamics/forces.hpp"
 #include "jamdem/neighbor/verlet_list.hpp"
+#include "jamdem/state/snapshot.hpp"
 
 namespace jamdem {
 
@@ -68,6 +69,12 @@ public:
     /// Wraps positions, sorts particles spatially and rebuilds the Verlet list now.
     void rebuild_neighbors();
     SimulationState state() const { return {particles_, box_, step_count_, strain_rate_}; }
+    /// The particles with positions wrapped into the box, for analysis and output.
+    Snapshot snapshot() const {
+        Snapshot s{particles_, box_};
+        for (auto& r : s.particles.position) r = box_.wrap(r);
+        return s;
+    }
 
 private:
     void evaluate_forces(double strain_rate);

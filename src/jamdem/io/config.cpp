@@ -253,7 +253,7 @@ RunConfig parse_config(const std::string& text, const std::string& origin,
 }
 
 RunConfig read_config(const std::string& path, const std::vector<std::string>& overrides) {
-    if (path.empty()) return parse_config("", "defaults", overrides);
+    if (path.empty()) return parse_config("", "command line", overrides);
     return parse_config(read_maybe_gzipped(path), path, overrides);
 }
 

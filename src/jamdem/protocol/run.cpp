@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <deque>
 #include <filesystem>
 #include <future>
@@ -13,6 +14,7 @@
 #include <thread>
 
 #include "jamdem/core/error.hpp"
+#include "jamdem/io/analysis_report.hpp"
 #include "jamdem/io/binary.hpp"
 #include "jamdem/io/config.hpp"
 #include "jamdem/io/snapshot_writer.hpp"
@@ -147,6 +149,7 @@ private:
     void collect(bool wait_all);
     void after_step();
     void check_health(const Observables& o) const;
+    std::vector<BranchState> branch() const;
 
     const RunConfig& config_;
     ResolvedRun resolved_;
@@ -342,23 +345,36 @@ void Driver::sample_state(std::uint64_t index) {
     }
     auto job = [this, index, copy = *sim_]() mutable {
         const RelaxationResult r = relax(copy, config_.relaxation, resolved_.energy_scale);
+        const Snapshot snap = copy.snapshot();
+        StateAnalysisOptions options;
+        options.large_diameter = 2.0 * config_.material.large_radius;
+        options.stiffness = config_.material.stiffness;
+        const StateAnalysis a = analyze_state(snap, resolved_.model, options);
         StaticState s;
         s.index = index;
         s.branch_step = copy.step_count() - r.steps;
-        s.phi = r.final.packing_fraction;
-        s.pressure = r.final.pressure;
-        s.pressure_scaled = r.final.pressure * 2.0 * config_.material.large_radius /
-                            config_.material.stiffness;
-        s.kinetic_energy = r.final.kinetic_energy;
-        s.potential_energy = r.final.potential_energy;
-        s.contacts = r.final.contacts;
-        s.contact_number =
-            2.0 * static_cast<double>(r.final.contacts) / static_cast<double>(copy.particles().size());
+        s.phi = a.phi;
+        s.pressure = a.pressure;
+        s.pressure_scaled = a.pressure_dimensionless;
+        s.kinetic_energy = a.kinetic_energy;
+        s.potential_energy = a.potential_energy;
+        s.contacts = a.contacts;
+        s.z = a.by_species.z_total();
+        const bool two = a.by_species.count > 1;
+        s.z_ll = a.by_species.z(0, 0);
+        s.z_ls = two ? a.by_species.z(0, 1) : 0.0;
+        s.z_sl = two ? a.by_species.z(1, 0) : 0.0;
+        s.z_ss = two ? a.by_species.z(1, 1) : 0.0;
+        s.z_mix = a.by_species.z_mix();
+        s.n_large = a.network[0].fraction;
+        s.n_small = two ? a.network[1].fraction : 0.0;
+        s.z_network = a.z_network;
+        s.rattlers = a.rattlers;
+        s.max_relative_overlap = a.max_relative_overlap;
         s.relaxation_steps = r.steps;
         s.converged = r.converged;
         const auto every = config_.output.snapshot_every;
         if (every > 0 && index % every == 0) {
-            const Snapshot snap{copy.particles(), copy.box()};
             const std::string stem = path(fmt::format("snapshots/state_{:04d}", index));
             write_atomically(stem + ".dump", lammps_dump_text(snap, copy.step_count()));
             write_atomically(stem + ".vtk", vtk_text(snap));
@@ -445,6 +461,13 @@ void Driver::load_checkpoint() {
     last_report_step_ = sim_->step_count();
 }
 
+std::vector<BranchState> Driver::branch() const {
+    std::vector<BranchState> b;
+    for (const auto& s : states_) b.push_back(branch_state(s));
+    std::sort(b.begin(), b.end(), [](const auto& x, const auto& y) { return x.phi < y.phi; });
+    return b;
+}
+
 void Driver::write_summary() {
     nlohmann::ordered_json j;
     j["program"] = "jamdem";
@@ -472,6 +495,7 @@ void Driver::write_summary() {
     std::size_t converged = 0;
     for (const auto& s : states_) converged += s.converged ? 1 : 0;
     j["static_states"] = {{"count", states_.size()}, {"converged", converged}};
+    j["jamming"] = to_json(analyze_branch(branch()));
     j["wall_seconds"] = cursor_.wall_seconds;
     write_atomically(path("summary.json"), j.dump(2) + "\n");
 }
@@ -480,6 +504,7 @@ RunOutcome Driver::execute() {
     RunOutcome outcome;
     prepare_directory(outcome);
     if (outcome.already_complete) {
+        outcome.branch = analyze_branch(branch());
         outcome.states = states_;
         outcome.wall_seconds = cursor_.wall_seconds;
         return outcome;
@@ -511,6 +536,7 @@ RunOutcome Driver::execute() {
         }
     }
     write_summary();
+    outcome.branch = analyze_branch(branch());
     outcome.states = states_;
     outcome.wall_seconds = cursor_.wall_seconds;
     return outcome;

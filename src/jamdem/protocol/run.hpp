@@ -48,7 +48,8 @@ struct RunProgress {
 struct RunOutcome {
     bool resumed = false;
     bool already_complete = false;
-    std::vector<StaticState> states;
+    std::vector<StaticState> states;  // in the order of the branch (decreasing φ)
+    BranchAnalysis branch;            // φ_J, φ_J^c, ... (analysis/jamming.hpp)
     double wall_seconds = 0.0;
 };
 

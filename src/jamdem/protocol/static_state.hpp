@@ -5,22 +5,34 @@
 #include <string>
 #include <type_traits>
 
+#include "jamdem/analysis/state_analysis.hpp"
+
 namespace jamdem {
 
 struct StaticState {
     std::uint64_t index = 0;         // 0 at φ_max, then one per Δφ
     std::uint64_t branch_step = 0;   // step of the branch it was copied from
     double phi = 0.0;
-    double pressure = 0.0;               // [Pa], virial
+    double pressure = 0.0;               // [Pa], virial with kinetic part
     double pressure_scaled = 0.0;        // p d_L / k_n
     double kinetic_energy = 0.0;         // [J]
     double potential_energy = 0.0;       // [J]
     std::uint64_t contacts = 0;
-    double contact_number = 0.0;         // Z = 2 C / N, all particles
+    double z = 0.0;                      // 2 C / N, all particles
+    double z_ll = 0.0, z_ls = 0.0, z_sl = 0.0, z_ss = 0.0;  // Z_nm = C_nm / N_n
+    double z_mix = 0.0;                  // (C_LS + C_SL) / N
+    double n_large = 0.0;                // n_L: fraction of large particles in the network
+    double n_small = 0.0;                // n_S
+    double z_network = 0.0;              // Z*: mean contact number of the non-rattlers
+    std::uint64_t rattlers = 0;
+    double max_relative_overlap = 0.0;
     std::uint64_t relaxation_steps = 0;
     bool converged = false;
 };
 static_assert(std::is_trivially_copyable_v<StaticState>);
+
+/// The branch analysis' view of a state.
+BranchState branch_state(const StaticState& s);
 
 /// The CSV header and one row (full precision).
 std::string static_state_csv_header();
