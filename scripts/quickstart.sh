@@ -4,4 +4,4 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
-./build/release/apps/jamdem/jamdem demo "$@"
+./build/release/apps/jamdem/jamdem run configs/quickstart.toml -o runs/quickstart "$@"

@@ -1,6 +1,5 @@
 add_executable(jamdem
   analyze.cpp
-  demo.cpp
   furnas.cpp
   main.cpp
   regimes.cpp

@@ -6,7 +6,6 @@
 namespace jamdem::cli {
 
 void add_regimes(CLI::App& app);
-void add_demo(CLI::App& app);
 void add_run(CLI::App& app);
 void add_analyze(CLI::App& app);
 void add_furnas(CLI::App& app);

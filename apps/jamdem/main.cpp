@@ -11,7 +11,6 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string(jamdem::version));
     app.require_subcommand(1);
     jamdem::cli::add_regimes(app);
-    jamdem::cli::add_demo(app);
     jamdem::cli::add_run(app);
     jamdem::cli::add_analyze(app);
     jamdem::cli::add_furnas(app);

@@ -31,7 +31,6 @@ expect 2 "x-small.*\[0, 1\]" -- regimes --x-small -0.1
 expect 2 "particles" -- regimes --particles 1
 expect 2 "restitution.*(0, 1\]" -- regimes --restitution 1.5
 expect 2 "--no-such-flag" -- regimes --no-such-flag
-expect 0 "neighbor-list rebuilds" -- demo --particles 200 --steps 2000 --phi-max 0.5
 
 data=$(cd "$(dirname "$0")/../data" && pwd)
 scratch=$(mktemp -d)

@@ -39,7 +39,7 @@ out=$("$jamdem" run -q -o "$work/a_file/run" 2>&1 >/dev/null); rc=$?
     && echo "ok: unwritable output -> $out" || fail "unwritable output: rc $rc: $out"
 
 # Kill and resume: the same small run, once straight through, once killed after a checkpoint.
-args=(-q "$configs/monodisperse_small.toml" --set system.particles=300
+args=(-q "$configs/quickstart.toml" --set system.particles=300
       --set output.checkpoint_every=3000 --set protocol.phi_end=0.62)
 "$jamdem" run "${args[@]}" -o "$work/straight" >/dev/null || fail "straight run failed"
 "$jamdem" run "${args[@]}" -o "$work/killed" >/dev/null &
@@ -66,7 +66,7 @@ out=$("$jamdem" run "${args[@]}" -o "$work/killed")
 grep -q "already complete" <<<"$out" || fail "third run did not report completion: $out"
 
 # A different configuration must not resume someone else's run.
-out=$("$jamdem" run -q "$configs/monodisperse_small.toml" -o "$work/killed" 2>&1 >/dev/null); rc=$?
+out=$("$jamdem" run -q "$configs/quickstart.toml" -o "$work/killed" 2>&1 >/dev/null); rc=$?
 [ "$rc" -eq 2 ] && grep -q "different configuration" <<<"$out" && echo "ok: foreign run refused" \
     || fail "foreign config: rc $rc: $out"
 
