@@ -21,6 +21,7 @@ add_library(jamdem_core
   jamdem/protocol/relaxation.cpp
   jamdem/protocol/run.cpp
   jamdem/protocol/static_state.cpp
+  jamdem/protocol/sweep.cpp
   jamdem/state/initial_packing.cpp
 )
 add_library(jamdem::core ALIAS jamdem_core)

@@ -33,3 +33,8 @@ add_test(NAME cli.run_errors_and_resume
 add_test(NAME cli.example_configs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/configs_test.sh $<TARGET_FILE:jamdem>
           ${PROJECT_SOURCE_DIR}/configs)
+
+# jamdem sweep: thread-count independence, kill and resume.
+add_test(NAME cli.sweep_jobs_and_resume
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh $<TARGET_FILE:jamdem>
+          ${PROJECT_SOURCE_DIR}/configs)

@@ -7,6 +7,7 @@ namespace jamdem::cli {
 
 void add_regimes(CLI::App& app);
 void add_run(CLI::App& app);
+void add_sweep(CLI::App& app);
 void add_analyze(CLI::App& app);
 void add_furnas(CLI::App& app);
 

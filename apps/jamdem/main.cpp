@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     jamdem::cli::add_regimes(app);
     jamdem::cli::add_run(app);
+    jamdem::cli::add_sweep(app);
     jamdem::cli::add_analyze(app);
     jamdem::cli::add_furnas(app);
     try {

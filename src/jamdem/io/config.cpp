@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -149,9 +151,8 @@ std::string quoted(const std::string& text) {
 const char* law_name(LawKind law) { return law == LawKind::linear ? "linear" : "hertz"; }
 const char* ramp_name(Ramp ramp) { return ramp == Ramp::constant ? "constant" : "cosine"; }
 
-}  // namespace
 
-RunConfig parse_config(const std::string& text, const std::string& origin,
+toml::table parse_toml(const std::string& text, const std::string& origin,
                        const std::vector<std::string>& overrides) {
     toml::table root;
     try {
@@ -160,6 +161,10 @@ RunConfig parse_config(const std::string& text, const std::string& origin,
         throw InputError(fmt::format("{}:{}: {}", origin, e.source().begin.line, e.description()));
     }
     for (const auto& o : overrides) apply_override(root, o);
+    return root;
+}
+
+RunConfig config_from_table(const toml::table& root, const std::string& origin) {
     for (const auto& [k, node] : root) {
         static const std::set<std::string> known = {"system", "material", "dynamics", "protocol",
                                                     "relaxation", "health", "output"};
@@ -250,6 +255,103 @@ RunConfig parse_config(const std::string& text, const std::string& origin,
     out.integer("threads", c.output.threads, 0, 1024);
     out.reject_unknown();
     return c;
+}
+
+// A list of numbers, or {from, to, step} with both ends included (to within step/1000).
+std::vector<double> number_list(const toml::node* node, const std::string& key,
+                                const std::string& origin) {
+    auto fail = [&](const std::string& what) {
+        throw InputError(fmt::format("{}: {} {}", origin, key, what));
+    };
+    std::vector<double> values;
+    if (node == nullptr) fail("is missing");
+    if (const toml::array* a = node->as_array()) {
+        for (const auto& element : *a) {
+            auto v = element.value<double>();
+            if (!v) fail("must be a list of numbers");
+            values.push_back(*v);
+        }
+    } else if (const toml::table* t = node->as_table()) {
+        auto from = (*t)["from"].value<double>();
+        auto to = (*t)["to"].value<double>();
+        auto step = (*t)["step"].value<double>();
+        if (!from || !to || !step || t->size() != 3) fail("must be {from = a, to = b, step = s}");
+        if (!(*step > 0.0) || *to < *from) fail("needs step > 0 and to ≥ from");
+        const auto n = static_cast<long>(std::floor((*to - *from) / *step + 1e-3));
+        for (long i = 0; i <= n; ++i) values.push_back(*from + static_cast<double>(i) * *step);
+    } else {
+        fail("must be a list of numbers or {from, to, step}");
+    }
+    if (values.empty()) fail("is empty");
+    return values;
+}
+
+}  // namespace
+
+RunConfig parse_config(const std::string& text, const std::string& origin,
+                       const std::vector<std::string>& overrides) {
+    return config_from_table(parse_toml(text, origin, overrides), origin);
+}
+
+SweepConfig read_sweep_config(const std::string& path, const std::vector<std::string>& overrides) {
+    const std::string origin = path.empty() ? "command line" : path;
+    toml::table root = parse_toml(path.empty() ? "" : read_maybe_gzipped(path), origin, overrides);
+    SweepConfig sweep;
+    const toml::table* table = root["sweep"].as_table();
+    if (table == nullptr) throw InputError(origin + ": a sweep file needs a [sweep] section");
+    static const std::set<std::string> known = {"size_ratios", "x_small", "seeds", "directory",
+                                                "furnas_phi_rcp"};
+    for (const auto& [k, node] : *table) {
+        if (known.count(std::string(k.str())) == 0) {
+            throw InputError(fmt::format("{}: sweep.{} is not a known key (size_ratios, x_small, "
+                                         "seeds, directory, furnas_phi_rcp)", origin, k.str()));
+        }
+    }
+    sweep.size_ratios = number_list(table->get("size_ratios"), "sweep.size_ratios", origin);
+    for (double d : sweep.size_ratios) {
+        if (!(d > 0.0 && d <= 1.0)) {
+            throw InputError(fmt::format("{}: sweep.size_ratios: {} is outside the allowed range "
+                                         "(0, 1]", origin, d));
+        }
+    }
+    sweep.x_small = number_list(table->get("x_small"), "sweep.x_small", origin);
+    for (double& x : sweep.x_small) {
+        if (x > 1.0 && x < 1.0 + 1e-9) x = 1.0;  // a range's last step rounding past 1
+        if (!(x >= 0.0 && x <= 1.0)) {
+            throw InputError(fmt::format("{}: sweep.x_small: {} is outside the allowed range "
+                                         "[0, 1]", origin, x));
+        }
+    }
+    if (const toml::node* seeds = table->get("seeds")) {
+        if (auto count = seeds->value_exact<std::int64_t>()) {
+            if (*count < 1 || *count > 100000) {
+                throw InputError(fmt::format("{}: sweep.seeds = {} is outside the allowed range "
+                                             "[1, 100000]", origin, *count));
+            }
+            for (std::int64_t s = 1; s <= *count; ++s) sweep.seeds.push_back(static_cast<std::uint64_t>(s));
+        } else if (const toml::array* a = seeds->as_array()) {
+            for (const auto& element : *a) {
+                auto v = element.value_exact<std::int64_t>();
+                if (!v || *v < 0) throw InputError(origin + ": sweep.seeds must be a count or a list of integers ≥ 0");
+                sweep.seeds.push_back(static_cast<std::uint64_t>(*v));
+            }
+        } else {
+            throw InputError(origin + ": sweep.seeds must be a count or a list of integers ≥ 0");
+        }
+    } else {
+        sweep.seeds = {1};
+    }
+    if (auto dir = (*table)["directory"].value_exact<std::string>()) sweep.directory = *dir;
+    if (const toml::node* rcp = table->get("furnas_phi_rcp")) {
+        auto v = rcp->value<double>();
+        if (!v || !(*v > 0.0 && *v < 1.0)) {
+            throw InputError(origin + ": sweep.furnas_phi_rcp is outside the allowed range (0, 1)");
+        }
+        sweep.furnas_phi_rcp = *v;
+    }
+    root.erase("sweep");
+    sweep.base = config_from_table(root, origin);
+    return sweep;
 }
 
 RunConfig read_config(const std::string& path, const std::vector<std::string>& overrides) {

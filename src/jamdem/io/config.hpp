@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "jamdem/protocol/run_config.hpp"
+#include "jamdem/protocol/sweep.hpp"
 
 namespace jamdem {
 
@@ -16,6 +16,12 @@ RunConfig read_config(const std::string& path, const std::vector<std::string>& o
 /// Parses and validates TOML text; `origin` names it in errors.
 RunConfig parse_config(const std::string& text, const std::string& origin,
                        const std::vector<std::string>& overrides = {});
+
+/// Reads a sweep file: a [sweep] section (size_ratios and x_small as lists or
+/// {from, to, step}; seeds as a list or a count; directory; furnas_phi_rcp) and the base run
+/// config in the other sections. Overrides may address both ("sweep.directory=...").
+SweepConfig read_sweep_config(const std::string& path,
+                              const std::vector<std::string>& overrides = {});
 
 /// The fully resolved config as TOML, every key written out; parse_config(to_toml(c)) == c.
 std::string to_toml(const RunConfig& config);

@@ -1,0 +1,247 @@
+#include "jamdem/protocol/sweep.hpp"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <numeric>
+#include <thread>
+
+#include "jamdem/analysis/furnas.hpp"
+#include "jamdem/core/error.hpp"
+#include "jamdem/io/text_file.hpp"
+#include "jamdem/protocol/run.hpp"
+
+namespace jamdem {
+
+namespace fs = std::filesystem;
+
+std::vector<SweepPoint> sweep_points(const SweepConfig& sweep) {
+    std::vector<double> ratios = sweep.size_ratios;
+    std::vector<double> xs = sweep.x_small;
+    std::sort(ratios.begin(), ratios.end());
+    std::sort(xs.begin(), xs.end());
+    ratios.erase(std::unique(ratios.begin(), ratios.end()), ratios.end());
+    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+    std::vector<std::uint64_t> seeds = sweep.seeds;
+    std::sort(seeds.begin(), seeds.end());
+    seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
+
+    std::vector<SweepPoint> points;
+    for (double d : ratios) {
+        const std::vector<double> point_xs = d >= 1.0 ? std::vector<double>{0.0} : xs;
+        for (double x : point_xs) {
+            for (std::uint64_t seed : seeds) {
+                SweepPoint p;
+                p.size_ratio = d;
+                p.x_small = x;
+                p.seed = seed;
+                p.name = fmt::format("d{:.4g}_x{:.4g}_s{}", d, x, seed);
+                p.config = sweep.base;
+                p.config.system.size_ratio = d;
+                p.config.system.x_small = x;
+                p.config.system.seed = seed;
+                p.config.output.directory = (fs::path(sweep.directory) / "points" / p.name).string();
+                p.config.output.threads = 1;
+                try {
+                    resolve_run(p.config);
+                } catch (const InputError& e) {
+                    throw InputError(fmt::format("sweep point {}: {}", p.name, e.what()));
+                }
+                points.push_back(std::move(p));
+            }
+        }
+    }
+    return points;
+}
+
+namespace {
+
+PointResult run_point(const SweepPoint& point) {
+    const ResolvedRun resolved = resolve_run(point.config);
+    const RunOutcome outcome = execute_run(point.config);
+    PointResult r;
+    r.point = point;
+    r.large = resolved.large;
+    r.small = resolved.small;
+    r.x_small_realised = resolved.x_small;
+    r.branch = outcome.branch;
+    r.wall_seconds = outcome.wall_seconds;
+    return r;
+}
+
+// Steps per unit of simulated time times particles: what a point costs, for longest-first order.
+double estimated_cost(const SweepPoint& p) {
+    const ResolvedRun r = resolve_run(p.config);
+    return static_cast<double>(r.large + r.small) * r.reference_contact_time / r.time_step;
+}
+
+const char* status_name(JammingStatus s) {
+    switch (s) {
+        case JammingStatus::found: return "found";
+        case JammingStatus::always_jammed: return "always_jammed";
+        case JammingStatus::never_jammed: return "never_jammed";
+    }
+    return "?";
+}
+
+struct MeanSpread {
+    double mean = std::numeric_limits<double>::quiet_NaN();
+    double spread = std::numeric_limits<double>::quiet_NaN();  // sample standard deviation
+};
+
+MeanSpread mean_spread(const std::vector<double>& v) {
+    MeanSpread m;
+    if (v.empty()) return m;
+    m.mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+    double sq = 0.0;
+    for (double x : v) sq += (x - m.mean) * (x - m.mean);
+    m.spread = v.size() > 1 ? std::sqrt(sq / static_cast<double>(v.size() - 1)) : 0.0;
+    return m;
+}
+
+std::string number(double v) { return std::isnan(v) ? "nan" : fmt::format("{:.10g}", v); }
+
+}  // namespace
+
+std::vector<PointResult> run_sweep(const SweepConfig& sweep, int jobs,
+                                   const std::function<void(const SweepProgress&)>& report) {
+    const std::vector<SweepPoint> points = sweep_points(sweep);
+    std::error_code ec;
+    fs::create_directories(fs::path(sweep.directory) / "points", ec);
+    if (ec) {
+        throw InputError(fmt::format("sweep.directory = {}: cannot create ({})", sweep.directory,
+                                     ec.message()));
+    }
+    std::vector<std::size_t> order(points.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::vector<double> cost(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) cost[i] = estimated_cost(points[i]);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+
+    std::vector<PointResult> results(points.size());
+    std::vector<bool> finished(points.size(), false);
+    std::vector<std::string> errors(points.size());
+    std::atomic<std::size_t> next{0};
+    std::mutex mutex;
+    std::size_t done = 0;
+    std::size_t session_points = 0;  // points actually computed (not just found complete)
+    const auto start = std::chrono::steady_clock::now();
+
+    auto worker = [&] {
+        for (std::size_t k = next++; k < order.size(); k = next++) {
+            const std::size_t i = order[k];
+            const auto t0 = std::chrono::steady_clock::now();
+            PointResult r;
+            std::string error;
+            try {
+                r = run_point(points[i]);
+            } catch (const std::exception& e) {
+                error = e.what();
+            }
+            const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            std::lock_guard<std::mutex> lock(mutex);
+            ++done;
+            if (error.empty()) {
+                results[i] = std::move(r);
+                finished[i] = true;
+                if (took > 1.0) ++session_points;
+            } else {
+                errors[i] = error;
+            }
+            std::vector<PointResult> so_far;
+            for (std::size_t j = 0; j < points.size(); ++j) {
+                if (finished[j]) so_far.push_back(results[j]);
+            }
+            write_sweep_tables(sweep, so_far);
+            if (report) {
+                SweepProgress p;
+                p.done = done;
+                p.total = points.size();
+                const double elapsed =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                if (session_points > 0) {
+                    p.eta_seconds = elapsed / static_cast<double>(done) *
+                                    static_cast<double>(points.size() - done);
+                }
+                report(p);
+            }
+        }
+    };
+    const int threads = std::max(1, std::min<int>(jobs, static_cast<int>(points.size())));
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+
+    std::string failed;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (!errors[i].empty()) failed += fmt::format("\n  {}: {}", points[i].name, errors[i]);
+    }
+    if (!failed.empty()) {
+        throw SimulationError("sweep points failed (the others are in the tables; run the sweep "
+                              "again to retry them):" + failed);
+    }
+    return results;
+}
+
+void write_sweep_tables(const SweepConfig& sweep, const std::vector<PointResult>& results) {
+    const fs::path dir(sweep.directory);
+    std::string points = "size_ratio,x_small,seed,x_small_realised,large,small,status,phi_j,"
+                         "phi_j_resolution,phi_j_pressure,second_transition,phi_jc,"
+                         "phi_jc_resolution,n_large,n_small,n_small_star,z_network,wall_seconds,"
+                         "directory\n";
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::map<std::pair<double, double>, std::vector<const PointResult*>> groups;
+    for (const PointResult& r : results) {
+        const BranchAnalysis& b = r.branch;
+        const bool second = b.second_transition;
+        points += fmt::format(
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", number(r.point.size_ratio),
+            number(r.point.x_small), r.point.seed, number(r.x_small_realised), r.large, r.small,
+            status_name(b.status), number(b.phi_j), number(b.phi_j_resolution),
+            number(b.pressure_fit ? b.phi_j_pressure : nan), second ? 1 : 0,
+            number(second ? b.phi_jc : nan), number(second ? b.phi_jc_resolution : nan),
+            number(b.n_large), number(b.n_small), number(second ? b.n_small_star : nan),
+            number(b.z_network), number(r.wall_seconds), "points/" + r.point.name);
+        groups[{r.point.size_ratio, r.point.x_small}].push_back(&r);
+    }
+    std::string summary = "size_ratio,x_small,seeds,phi_j_mean,phi_j_std,second_transition_count,"
+                          "phi_jc_mean,phi_jc_std,n_large_mean,n_large_std,n_small_mean,"
+                          "n_small_std,n_small_star_mean,n_small_star_std\n";
+    for (const auto& [key, members] : groups) {
+        std::vector<double> phi_j, phi_jc, n_large, n_small, n_star;
+        for (const PointResult* r : members) {
+            if (r->branch.status != JammingStatus::found) continue;
+            phi_j.push_back(r->branch.phi_j);
+            n_large.push_back(r->branch.n_large);
+            n_small.push_back(r->branch.n_small);
+            if (r->branch.second_transition) {
+                phi_jc.push_back(r->branch.phi_jc);
+                n_star.push_back(r->branch.n_small_star);
+            }
+        }
+        const MeanSpread a = mean_spread(phi_j), b = mean_spread(phi_jc), c = mean_spread(n_large),
+                         d = mean_spread(n_small), e = mean_spread(n_star);
+        summary += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", number(key.first),
+                               number(key.second), members.size(), number(a.mean), number(a.spread),
+                               phi_jc.size(), number(b.mean), number(b.spread), number(c.mean),
+                               number(c.spread), number(d.mean), number(d.spread), number(e.mean),
+                               number(e.spread));
+    }
+    std::string furnas = "x_small,phi_furnas\n";
+    for (int i = 0; i <= 200; ++i) {
+        const double x = i / 200.0;
+        furnas += fmt::format("{},{}\n", number(x), number(furnas_phi_j(x, sweep.furnas_phi_rcp)));
+    }
+    write_atomically((dir / "points.csv").string(), points);
+    write_atomically((dir / "summary.csv").string(), summary);
+    write_atomically((dir / "furnas.csv").string(), furnas);
+}
+
+}  // namespace jamdem

@@ -1,0 +1,60 @@
+#pragma once
+/// A sweep: one run per (δ, X_S, seed) over a base RunConfig, each in its own run directory
+/// (points/d<δ>_x<X_S>_s<seed>), run `jobs` at a time, longest (smallest δ) first. Because every
+/// point is an ordinary run, a sweep resumes for free: finished points report completion,
+/// unfinished ones resume from their checkpoints. The tables (points.csv, summary.csv,
+/// furnas.csv) are derived from the points and rewritten atomically after every finished point.
+/// δ = 1 is monodisperse whatever X_S, so it gets the single point X_S = 0.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "jamdem/analysis/jamming.hpp"
+#include "jamdem/protocol/run_config.hpp"
+
+namespace jamdem {
+
+struct SweepConfig {
+    RunConfig base;                  // every [section] of the sweep file but [sweep]
+    std::vector<double> size_ratios;
+    std::vector<double> x_small;
+    std::vector<std::uint64_t> seeds;
+    std::string directory = "sweep";
+    double furnas_phi_rcp = 0.64;    // φ_RCP of the Furnas curve written beside the results
+};
+
+struct SweepPoint {
+    double size_ratio = 1.0;
+    double x_small = 0.0;
+    std::uint64_t seed = 1;
+    std::string name;       // directory below <sweep>/points/
+    RunConfig config;       // base with the point's values and output directory
+};
+
+struct PointResult {
+    SweepPoint point;
+    std::size_t large = 0, small = 0;
+    double x_small_realised = 0.0;
+    BranchAnalysis branch;
+    double wall_seconds = 0.0;
+};
+
+/// The points in table order (δ, X_S, seed ascending). Throws InputError naming the point when
+/// one cannot run (e.g. too few particles for its box).
+std::vector<SweepPoint> sweep_points(const SweepConfig& sweep);
+
+struct SweepProgress {
+    std::size_t done = 0;
+    std::size_t total = 0;
+    double eta_seconds = -1.0;
+};
+
+/// Runs every point not yet finished with `jobs` points at a time; returns all results in
+/// table order. report is called after every finished point (from one thread at a time).
+std::vector<PointResult> run_sweep(const SweepConfig& sweep, int jobs,
+                                   const std::function<void(const SweepProgress&)>& report = {});
+
+/// Writes points.csv, summary.csv and furnas.csv into the sweep directory.
+void write_sweep_tables(const SweepConfig& sweep, const std::vector<PointResult>& results);
+
+}  // namespace jamdem

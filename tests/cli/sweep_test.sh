@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# `jamdem sweep`: results do not depend on --jobs; a sweep killed mid-way resumes without
+# recomputing or losing a finished point, and ends with the same tables as a straight sweep.
+set -u
+jamdem=$1
+configs=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+args=(-q "$configs/quick_diagram.toml" --set system.particles=400 --set protocol.phi_max=0.75
+      --set protocol.phi_end=0.62 --set protocol.compression_rate=0.02
+      --set protocol.decompression_rate=0.005 --set relaxation.max_steps=5000
+      --set "sweep.size_ratios=[0.5, 1.0]" --set "sweep.x_small=[0.2]" --set sweep.seeds=2)
+# Columns without wall_seconds (18th), which is the only thing allowed to differ.
+table() { cut -d, -f1-17,19 "$1"; }
+
+"$jamdem" sweep "${args[@]}" -j 1 -o "$work/serial" >/dev/null || fail "serial sweep failed"
+"$jamdem" sweep "${args[@]}" -j 2 -o "$work/parallel" >/dev/null || fail "parallel sweep failed"
+[ "$(grep -c '^0.5,\|^1,' "$work/serial/points.csv")" -eq 4 ] || fail "expected 4 points"
+cmp -s <(table "$work/serial/points.csv") <(table "$work/parallel/points.csv") \
+    && echo "ok: points.csv identical for -j 1 and -j 2" || fail "-j 1 and -j 2 differ"
+cmp -s "$work/serial/summary.csv" "$work/parallel/summary.csv" \
+    && echo "ok: summary.csv identical" || fail "summary.csv differs between -j 1 and -j 2"
+grep -q '^0.5,0.2,2,' "$work/serial/summary.csv" || fail "summary.csv lacks the (0.5, 0.2) row over 2 seeds"
+
+# Kill after the first point has finished, then resume.
+"$jamdem" sweep "${args[@]}" -j 1 -o "$work/killed" >/dev/null &
+pid=$!
+for _ in $(seq 1 1200); do
+    [ "$(grep -c '^[01]' "$work/killed/points.csv" 2>/dev/null)" -ge 1 ] && break
+    sleep 0.05
+done
+kill -9 "$pid" 2>/dev/null
+wait "$pid" 2>/dev/null
+first=$(grep '^[01]' "$work/killed/points.csv" | head -1 | cut -d, -f19)
+[ -n "$first" ] || fail "no point finished before the kill"
+stamp=$(stat -c %Y "$work/killed/$first/states.csv")
+sleep 1
+"$jamdem" sweep "${args[@]}" -j 1 -o "$work/killed" >/dev/null || fail "resumed sweep failed"
+[ "$(stat -c %Y "$work/killed/$first/states.csv")" = "$stamp" ] \
+    && echo "ok: finished point $first was not recomputed" || fail "finished point $first was recomputed"
+cmp -s <(table "$work/serial/points.csv") <(table "$work/killed/points.csv") \
+    && echo "ok: killed and resumed sweep equals the straight one" || fail "resumed sweep differs"
+
+echo "$failures failed"
+[ "$failures" -eq 0 ]
