@@ -19,6 +19,8 @@ find_package(ZLIB REQUIRED)
 find_package(tomlplusplus CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+# MPI is optional: with it, `mpirun -np K jamdem sweep ...` spreads the points over ranks.
+find_package(MPI COMPONENTS CXX)
 
 # Warnings and reproducibility flags for every jamdem target. -ffp-contract=off keeps results
 # bit-identical whether or not the compiler would fuse multiply-adds; -fno-math-errno lets sqrt

@@ -38,3 +38,14 @@ add_test(NAME cli.example_configs
 add_test(NAME cli.sweep_jobs_and_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh $<TARGET_FILE:jamdem>
           ${PROJECT_SOURCE_DIR}/configs)
+
+# The same sweep under mpirun on loopback must give the threaded run's tables.
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME cli.sweep_mpi
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_mpi_test.sh $<TARGET_FILE:jamdem>
+            ${PROJECT_SOURCE_DIR}/configs ${MPIEXEC_EXECUTABLE})
+endif()
+
+# The plotting script (python/plot_sweep.py) on synthetic sweeps, with Debian's matplotlib.
+add_test(NAME python.plot_sweep
+  COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python)

@@ -8,3 +8,8 @@ add_executable(jamdem
   system_options.cpp
 )
 target_link_libraries(jamdem PRIVATE jamdem::core CLI11::CLI11)
+
+if(MPI_CXX_FOUND)
+  target_link_libraries(jamdem PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(jamdem PRIVATE JAMDEM_HAVE_MPI)
+endif()

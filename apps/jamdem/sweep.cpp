@@ -2,6 +2,9 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
 #include <cstdio>
 #include <thread>
 
@@ -9,9 +12,76 @@
 #include "jamdem/io/config.hpp"
 #include "jamdem/protocol/sweep.hpp"
 
+#ifdef JAMDEM_HAVE_MPI
+#include <mpi.h>
+#endif
+
 namespace jamdem::cli {
 
 namespace {
+
+#ifdef JAMDEM_HAVE_MPI
+// Under mpirun the ranks share the points: each takes the next one, longest first, from a
+// counter on rank 0 (MPI one-sided fetch-and-add), which balances the load dynamically however
+// unequal the points are. The run directories are the results: rank 0 afterwards reads every
+// finished point back through the ordinary sweep, which writes the tables.
+class MpiSession {
+public:
+    MpiSession() {
+        active_ = std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMI_SIZE") != nullptr;
+        if (!active_) return;
+        int provided = 0;
+        MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+        MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+        MPI_Comm_size(MPI_COMM_WORLD, &size_);
+    }
+    ~MpiSession() {
+        if (active_) MPI_Finalize();
+    }
+    MpiSession(const MpiSession&) = delete;
+    MpiSession& operator=(const MpiSession&) = delete;
+
+    int rank() const { return rank_; }
+    int size() const { return size_; }
+
+    void run_points(const std::vector<SweepPoint>& points, bool quiet) const {
+        const std::vector<std::size_t> order = longest_first(points);
+        std::int64_t* counter = nullptr;
+        MPI_Win window;
+        MPI_Win_allocate(rank_ == 0 ? sizeof(std::int64_t) : 0, sizeof(std::int64_t),
+                         MPI_INFO_NULL, MPI_COMM_WORLD, &counter, &window);
+        if (rank_ == 0) {
+            MPI_Win_lock(MPI_LOCK_EXCLUSIVE, 0, 0, window);
+            *counter = 0;
+            MPI_Win_unlock(0, window);
+        }
+        MPI_Barrier(MPI_COMM_WORLD);
+        for (;;) {
+            const std::int64_t one = 1;
+            std::int64_t k = 0;
+            MPI_Win_lock(MPI_LOCK_SHARED, 0, 0, window);
+            MPI_Fetch_and_op(&one, &k, MPI_INT64_T, 0, 0, MPI_SUM, window);
+            MPI_Win_unlock(0, window);
+            if (k >= static_cast<std::int64_t>(order.size())) break;
+            const SweepPoint& point = points[order[static_cast<std::size_t>(k)]];
+            try {
+                run_point(point);
+                if (!quiet) fmt::print("rank {}: point {} done\n", rank_, point.name);
+            } catch (const std::exception& e) {
+                fmt::print(stderr, "rank {}: point {} failed: {}\n", rank_, point.name, e.what());
+            }
+            std::fflush(stdout);
+        }
+        MPI_Barrier(MPI_COMM_WORLD);
+        MPI_Win_free(&window);
+    }
+
+private:
+    bool active_ = false;
+    int rank_ = 0;
+    int size_ = 1;
+};
+#endif
 
 struct SweepOptions {
     std::string path;
@@ -25,7 +95,22 @@ void sweep_command(const SweepOptions& options) {
     std::vector<std::string> overrides = options.overrides;
     if (!options.output.empty()) overrides.push_back("sweep.directory=" + options.output);
     const SweepConfig sweep = read_sweep_config(options.path, overrides);
-    const std::size_t total = sweep_points(sweep).size();
+    const std::vector<SweepPoint> points = sweep_points(sweep);
+    const std::size_t total = points.size();
+#ifdef JAMDEM_HAVE_MPI
+    const MpiSession mpi;
+    if (mpi.size() > 1) {
+        if (mpi.rank() == 0) {
+            fmt::print("jamdem sweep: {} points over {} MPI ranks, in {}/\n", total, mpi.size(),
+                       sweep.directory);
+            std::fflush(stdout);
+            std::error_code ec;
+            std::filesystem::create_directories(std::filesystem::path(sweep.directory) / "points", ec);
+        }
+        mpi.run_points(points, options.quiet);
+        if (mpi.rank() != 0) return;
+    }
+#endif
     const int jobs = options.jobs > 0 ? options.jobs
                                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     fmt::print("jamdem sweep: {} points ({} δ × {} X_S × {} seeds, δ = 1 once), {} at a time, "

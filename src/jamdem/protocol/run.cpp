@@ -463,7 +463,7 @@ void Driver::load_checkpoint() {
 
 std::vector<BranchState> Driver::branch() const {
     std::vector<BranchState> b;
-    for (const auto& s : states_) b.push_back(branch_state(s));
+    for (const auto& s : states_) b.push_back(branch_state(s, resolved_.large > 0));
     std::sort(b.begin(), b.end(), [](const auto& x, const auto& y) { return x.phi < y.phi; });
     return b;
 }

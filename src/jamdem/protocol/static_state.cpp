@@ -4,8 +4,9 @@
 
 namespace jamdem {
 
-BranchState branch_state(const StaticState& s) {
-    return {s.phi, s.n_large, s.n_small, s.z_network, s.pressure_scaled};
+BranchState branch_state(const StaticState& s, bool large_present) {
+    return {s.phi, large_present ? s.n_large : s.n_small, s.n_small, s.z_network,
+            s.pressure_scaled};
 }
 
 std::string static_state_csv_header() {

@@ -31,8 +31,9 @@ struct StaticState {
 };
 static_assert(std::is_trivially_copyable_v<StaticState>);
 
-/// The branch analysis' view of a state.
-BranchState branch_state(const StaticState& s);
+/// The branch analysis' view of a state. Without large particles (X_S = 1) the small ones
+/// carry the network, so n_S stands in for n_L.
+BranchState branch_state(const StaticState& s, bool large_present);
 
 /// The CSV header and one row (full precision).
 std::string static_state_csv_header();

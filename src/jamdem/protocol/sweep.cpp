@@ -60,8 +60,6 @@ std::vector<SweepPoint> sweep_points(const SweepConfig& sweep) {
     return points;
 }
 
-namespace {
-
 PointResult run_point(const SweepPoint& point) {
     const ResolvedRun resolved = resolve_run(point.config);
     const RunOutcome outcome = execute_run(point.config);
@@ -75,11 +73,20 @@ PointResult run_point(const SweepPoint& point) {
     return r;
 }
 
-// Steps per unit of simulated time times particles: what a point costs, for longest-first order.
-double estimated_cost(const SweepPoint& p) {
-    const ResolvedRun r = resolve_run(p.config);
-    return static_cast<double>(r.large + r.small) * r.reference_contact_time / r.time_step;
+std::vector<std::size_t> longest_first(const std::vector<SweepPoint>& points) {
+    std::vector<double> cost(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const ResolvedRun r = resolve_run(points[i].config);
+        cost[i] = static_cast<double>(r.large + r.small) * r.reference_contact_time / r.time_step;
+    }
+    std::vector<std::size_t> order(points.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+    return order;
 }
+
+namespace {
 
 const char* status_name(JammingStatus s) {
     switch (s) {
@@ -118,12 +125,7 @@ std::vector<PointResult> run_sweep(const SweepConfig& sweep, int jobs,
         throw InputError(fmt::format("sweep.directory = {}: cannot create ({})", sweep.directory,
                                      ec.message()));
     }
-    std::vector<std::size_t> order(points.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::vector<double> cost(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) cost[i] = estimated_cost(points[i]);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+    const std::vector<std::size_t> order = longest_first(points);
 
     std::vector<PointResult> results(points.size());
     std::vector<bool> finished(points.size(), false);
@@ -200,11 +202,13 @@ void write_sweep_tables(const SweepConfig& sweep, const std::vector<PointResult>
     std::map<std::pair<double, double>, std::vector<const PointResult*>> groups;
     for (const PointResult& r : results) {
         const BranchAnalysis& b = r.branch;
+        const bool found = b.status == JammingStatus::found;
         const bool second = b.second_transition;
         points += fmt::format(
             "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", number(r.point.size_ratio),
             number(r.point.x_small), r.point.seed, number(r.x_small_realised), r.large, r.small,
-            status_name(b.status), number(b.phi_j), number(b.phi_j_resolution),
+            status_name(b.status), number(found ? b.phi_j : nan),
+            number(found ? b.phi_j_resolution : nan),
             number(b.pressure_fit ? b.phi_j_pressure : nan), second ? 1 : 0,
             number(second ? b.phi_jc : nan), number(second ? b.phi_jc_resolution : nan),
             number(b.n_large), number(b.n_small), number(second ? b.n_small_star : nan),

@@ -43,6 +43,13 @@ struct PointResult {
 /// one cannot run (e.g. too few particles for its box).
 std::vector<SweepPoint> sweep_points(const SweepConfig& sweep);
 
+/// Point indices, most expensive first (particles × steps per contact time), so that the long
+/// points start early and the short ones fill the gaps.
+std::vector<std::size_t> longest_first(const std::vector<SweepPoint>& points);
+
+/// Runs (or resumes, or reads back if finished) one point.
+PointResult run_point(const SweepPoint& point);
+
 struct SweepProgress {
     std::size_t done = 0;
     std::size_t total = 0;
