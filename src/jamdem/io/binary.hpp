@@ -1,6 +1,7 @@
 #pragma once
 /// Little binary (de)serialisation for checkpoints: raw bytes of trivially copyable values and
-/// vectors of them, strings, in a fixed order. Same machine and build only (no endianness
+/// vectors of them, strings, in a fixed order. Writer and reader share the method name field(),
+/// so one function template can list a format's fields for both directions. Same machine and build only (no endianness
 /// conversion): a checkpoint is for resuming, not for archiving.
 #include <cstring>
 #include <string>
@@ -14,18 +15,18 @@ namespace jamdem {
 class BinaryWriter {
 public:
     template <class T>
-    void put(const T& value) {
+    void field(const T& value) {
         static_assert(std::is_trivially_copyable_v<T>);
         bytes_.append(reinterpret_cast<const char*>(&value), sizeof(T));
     }
     template <class T>
-    void put(const std::vector<T>& values) {
+    void field(const std::vector<T>& values) {
         static_assert(std::is_trivially_copyable_v<T>);
-        put<std::uint64_t>(values.size());
+        field<std::uint64_t>(values.size());
         bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
     }
-    void put(const std::string& text) {
-        put<std::uint64_t>(text.size());
+    void field(const std::string& text) {
+        field<std::uint64_t>(text.size());
         bytes_.append(text);
     }
     const std::string& bytes() const { return bytes_; }
@@ -41,21 +42,21 @@ public:
         : bytes_(std::move(bytes)), origin_(std::move(origin)) {}
 
     template <class T>
-    void get(T& value) {
+    void field(T& value) {
         static_assert(std::is_trivially_copyable_v<T>);
         std::memcpy(&value, take(sizeof(T)), sizeof(T));
     }
     template <class T>
-    void get(std::vector<T>& values) {
+    void field(std::vector<T>& values) {
         std::uint64_t n = 0;
-        get(n);
+        field(n);
         if (n > (bytes_.size() - offset_) / sizeof(T)) fail();
         values.resize(n);
         std::memcpy(values.data(), take(n * sizeof(T)), n * sizeof(T));
     }
-    void get(std::string& text) {
+    void field(std::string& text) {
         std::uint64_t n = 0;
-        get(n);
+        field(n);
         if (n > bytes_.size() - offset_) fail();
         text.assign(take(n), n);
     }

@@ -109,6 +109,25 @@ std::string comparable(RunConfig c) {
     return to_toml(c);
 }
 
+// The checkpoint's fields after its header, listed once for writing (BinaryWriter, const
+// state) and reading (BinaryReader).
+template <class Io, class State, class Cursor_, class Text, class States>
+void checkpoint_fields(Io& io, State& st, Cursor_& cursor, Text& timeseries, States& states) {
+    io.field(cursor);
+    io.field(st.step_count);
+    io.field(st.strain_rate);
+    io.field(st.box);
+    io.field(st.particles.position);
+    io.field(st.particles.velocity);
+    io.field(st.particles.force);
+    io.field(st.particles.radius);
+    io.field(st.particles.inv_mass);
+    io.field(st.particles.species);
+    io.field(st.particles.tag);
+    io.field(timeseries);
+    io.field(states);
+}
+
 std::string timeseries_header() {
     return "step,time,phase,phi,pressure,kinetic_energy,potential_energy,contacts,"
            "max_relative_overlap\n";
@@ -407,21 +426,9 @@ void Driver::write_checkpoint() {
 
     const SimulationState st = sim_->state();
     BinaryWriter w;
-    w.put(kCheckpointMagic);
-    w.put(comparable(config_));
-    w.put(cursor_);
-    w.put(st.step_count);
-    w.put(st.strain_rate);
-    w.put(st.box.lengths());
-    w.put(st.particles.position);
-    w.put(st.particles.velocity);
-    w.put(st.particles.force);
-    w.put(st.particles.radius);
-    w.put(st.particles.inv_mass);
-    w.put(st.particles.species);
-    w.put(st.particles.tag);
-    w.put(timeseries_);
-    w.put(states_);
+    w.field(kCheckpointMagic);
+    w.field(comparable(config_));
+    checkpoint_fields(w, st, cursor_, timeseries_, states_);
     write_atomically(path("checkpoint.bin"), w.bytes());
 }
 
@@ -429,10 +436,10 @@ void Driver::load_checkpoint() {
     const std::string origin = path("checkpoint.bin");
     BinaryReader r(read_maybe_gzipped(origin), origin);
     std::uint64_t magic = 0;
-    r.get(magic);
+    r.field(magic);
     if (magic != kCheckpointMagic) throw InputError(origin + ": not a jamdem checkpoint");
     std::string stored;
-    r.get(stored);
+    r.field(stored);
     if (stored != comparable(config_)) {
         throw InputError(fmt::format(
             "output.directory = {}: holds a run with a different configuration (see its "
@@ -440,21 +447,7 @@ void Driver::load_checkpoint() {
             dir_.string()));
     }
     SimulationState st;
-    Vec3 lengths;
-    r.get(cursor_);
-    r.get(st.step_count);
-    r.get(st.strain_rate);
-    r.get(lengths);
-    st.box = PeriodicBox(lengths);
-    r.get(st.particles.position);
-    r.get(st.particles.velocity);
-    r.get(st.particles.force);
-    r.get(st.particles.radius);
-    r.get(st.particles.inv_mass);
-    r.get(st.particles.species);
-    r.get(st.particles.tag);
-    r.get(timeseries_);
-    r.get(states_);
+    checkpoint_fields(r, st, cursor_, timeseries_, states_);
     if (!r.at_end()) throw InputError(origin + ": trailing data; delete it to start afresh");
     session_wall_at_load_ = cursor_.wall_seconds;
     sim_.emplace(std::move(st), resolved_.model, params());
