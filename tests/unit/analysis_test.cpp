@@ -307,6 +307,23 @@ TEST(Jamming, SecondJumpMustStandOutOfTheContinuousRise) {
     EXPECT_FALSE(analyze_branch(branch(0.05), strict).second_transition);
 }
 
+TEST(Jamming, SteepRiseRightAboveJammingIsTheFirstJumpNotASecond) {
+    // n_S jumps with n_L at φ_J to 0.7, climbs to 0.9 over the next interval, then slowly on:
+    // the shape of δ = 0.5, where the paper has no second transition.
+    std::vector<BranchState> states = {{0.64, 0.0, 0.0, 0.0, 0.0}};
+    for (int k = 0; k <= 8; ++k) {
+        const double phi = 0.65 + 0.01 * k;
+        const double n_small = k == 0 ? 0.7 : 0.9 + 0.01 * (k - 1);
+        states.push_back({phi, 0.95, n_small, 6.0, phi - 0.645});
+    }
+    const BranchAnalysis b = analyze_branch(states);
+    EXPECT_TRUE(b.second_candidate);
+    EXPECT_FALSE(b.second_transition) << "φ_J^c = " << b.phi_jc;
+    BranchOptions no_skip;
+    no_skip.skip_first_intervals = 0;
+    EXPECT_TRUE(analyze_branch(states, no_skip).second_transition);
+}
+
 TEST(Jamming, BranchesThatDoNotBracketJamming) {
     std::vector<BranchState> loose = {{0.5, 0, 0, 0, 0}, {0.55, 0, 0, 0, 0}};
     EXPECT_EQ(analyze_branch(loose).status, JammingStatus::never_jammed);

@@ -80,12 +80,15 @@ BranchAnalysis analyze_branch(const std::vector<BranchState>& states,
 
     // Second transition: the steepest rise of n_S between consecutive jammed states, compared
     // with what the median slope of the other intervals (the continuous rise) gives over it.
+    // The interval that starts at the first jammed state is skipped: its rise is the tail of
+    // the first jump (at δ ≳ 0.3 n_S keeps climbing steeply right above φ_J), not a second one.
     const std::size_t intervals = jammed_count - 1;
-    if (intervals < 3) return out;
+    const std::size_t skip = options.skip_first_intervals;
+    if (intervals < skip + 3) return out;
     out.second_candidate = true;
     std::vector<double> slopes(intervals);
-    std::size_t steepest = 0;
-    for (std::size_t k = 0; k < intervals; ++k) {
+    std::size_t steepest = skip;
+    for (std::size_t k = skip; k < intervals; ++k) {
         const BranchState& lo = states[first_jammed + k];
         const BranchState& hi = states[first_jammed + k + 1];
         slopes[k] = (hi.n_small - lo.n_small) / (hi.phi - lo.phi);
@@ -94,7 +97,7 @@ BranchAnalysis analyze_branch(const std::vector<BranchState>& states,
     const BranchState& before = states[first_jammed + steepest];
     const BranchState& after = states[first_jammed + steepest + 1];
     std::vector<double> others;
-    for (std::size_t k = 0; k < intervals; ++k) {
+    for (std::size_t k = skip; k < intervals; ++k) {
         if (k != steepest) others.push_back(slopes[k]);
     }
     out.phi_jc = 0.5 * (before.phi + after.phi);

@@ -25,6 +25,7 @@ struct BranchOptions {
     std::size_t pressure_fit_points = 5;  // jammed states just above φ_J in the fit p ∝ φ − φ_J
     double jump_factor = 3.0;  // second jump: Δn_S > jump_factor × the continuous rise over it
     double min_jump = 0.05;    // and Δn_S > min_jump (an absolute floor against noise)
+    std::size_t skip_first_intervals = 1;  // intervals right above φ_J belong to the first jump
 };
 
 enum class JammingStatus {
