@@ -1,13 +1,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <map>
 
 #include "jamdem/analysis/state_analysis.hpp"
 #include "jamdem/core/error.hpp"
 #include "jamdem/io/lammps_dump.hpp"
+#include "jamdem/io/snapshot_writer.hpp"
 #include "jamdem/protocol/bidisperse.hpp"
+#include "support/scenes.hpp"
 
 namespace jamdem {
 namespace {
@@ -174,6 +177,34 @@ TEST(LammpsDump, MalformedOrTruncatedFilesNameFileAndLine) {
     expect_error("not_a_dump.dump", "hello\n", 1, "expected an 'ITEM:' line, found 'hello'");
     expect_error("empty.dump", "", 0, "no 'ITEM: TIMESTEP' frame");
     EXPECT_THROW(read_lammps_dump(kData + "/no_such_file.dump"), InputError);
+}
+
+}  // namespace
+}  // namespace jamdem
+
+namespace jamdem {
+namespace {
+
+// jamdem's own snapshot dumps (17 digits, tag order) read back bit for bit.
+TEST(LammpsDump, JamdemSnapshotsRoundTripExactly) {
+    Snapshot s = test::random_system(400, 0.4, 0.3, 0.6, 23);
+    const std::string path = (std::filesystem::temp_directory_path() / "jamdem_roundtrip.dump").string();
+    {
+        std::ofstream out(path);
+        out << lammps_dump_text(s, 1234);
+    }
+    const auto frames = read_lammps_dump(path, {});
+    ASSERT_EQ(frames.size(), 1u);
+    const Snapshot& back = frames[0].snapshot;
+    ASSERT_EQ(back.particles.size(), s.particles.size());
+    EXPECT_EQ(back.box.lengths(), s.box.lengths());
+    for (std::size_t k = 0; k < back.particles.size(); ++k) {
+        const Index tag = back.particles.tag[k];
+        EXPECT_EQ(back.particles.position[k], s.box.wrap(s.particles.position[tag]));
+        EXPECT_EQ(back.particles.radius[k], s.particles.radius[tag]);
+        EXPECT_EQ(back.particles.species[k], s.particles.species[tag]);
+    }
+    std::filesystem::remove(path);
 }
 
 }  // namespace
