@@ -38,6 +38,13 @@ out=$("$jamdem" run -q -o "$work/a_file/run" 2>&1 >/dev/null); rc=$?
 [ "$rc" -eq 2 ] && [ "$(wc -l <<<"$out")" -eq 1 ] && grep -q "output.directory" <<<"$out" \
     && echo "ok: unwritable output -> $out" || fail "unwritable output: rc $rc: $out"
 
+# A run going wrong stops with exit code 3, naming the step, the particles and what to change.
+out=$("$jamdem" run -q "$configs/quickstart.toml" -o "$work/overlap" --set system.particles=300 \
+      --set health.max_relative_overlap=0.01 --set health.check_every=100 2>&1 >/dev/null); rc=$?
+[ "$rc" -eq 3 ] && grep -q "step [0-9]*: particles [0-9]* and [0-9]* overlap" <<<"$out" \
+    && grep -q "compression_rate" <<<"$out" && echo "ok: run going wrong -> $out" \
+    || fail "overlap stop: rc $rc: $out"
+
 # Kill and resume: the same small run, once straight through, once killed after a checkpoint.
 args=(-q "$configs/quickstart.toml" --set system.particles=300
       --set output.checkpoint_every=3000 --set protocol.phi_end=0.62)

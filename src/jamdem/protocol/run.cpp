@@ -340,11 +340,28 @@ void Driver::check_health(const Observables& o) const {
         throw SimulationError(fmt::format("step {}: non-finite energy", step));
     }
     if (o.max_relative_overlap > config_.health.max_relative_overlap) {
+        // Name the pair: the deepest overlap among the listed pairs.
+        const PairList& list = sim_->neighbors().pairs();
+        const auto shift = image_shifts(sim_->box());
+        double deepest = -1.0;
+        Index a = 0, b = 0;
+        for (Index i = 0; i + 1 < list.offsets.size(); ++i) {
+            for (Index k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+                const Index j = list.neighbors[k];
+                const double r = norm(p.position[i] - p.position[j] + shift[list.image[k]]);
+                const double rel = (p.radius[i] + p.radius[j] - r) / std::min(p.radius[i], p.radius[j]);
+                if (rel > deepest) {
+                    deepest = rel;
+                    a = p.tag[i];
+                    b = p.tag[j];
+                }
+            }
+        }
         throw SimulationError(fmt::format(
-            "step {}: an overlap reached {:.3g} of the smaller radius (limit "
+            "step {}: particles {} and {} overlap by {:.3g} of the smaller radius (limit "
             "health.max_relative_overlap = {}) at φ = {:.4f}; compress more slowly "
             "(protocol.compression_rate) or lower protocol.phi_max",
-            step, o.max_relative_overlap, config_.health.max_relative_overlap,
+            step, a + 1, b + 1, o.max_relative_overlap, config_.health.max_relative_overlap,
             o.packing_fraction));
     }
     const double blow_up = static_cast<double>(p.size()) * config_.material.stiffness *
