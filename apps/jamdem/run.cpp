@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "commands.hpp"
+#include "describe.hpp"
 #include "jamdem/io/analysis_report.hpp"
 #include "jamdem/io/config.hpp"
 #include "jamdem/protocol/run.hpp"
@@ -33,17 +34,7 @@ void run_command(const RunOptions& options) {
     const ResolvedRun resolved = resolve_run(config);
 
     const bool terminal = !options.quiet && isatty(fileno(stderr)) != 0;
-    fmt::print("jamdem run: N_L = {}, N_S = {}, δ = {}, X_S = {:.4f}, dt = {:.6e} s, "
-               "output {}\n",
-               resolved.large, resolved.small, config.system.size_ratio, resolved.x_small,
-               resolved.time_step, config.output.directory);
-    for (const auto& r : resolved.regimes) {
-        const char* names = "LS";
-        fmt::print("  pair {}{}: t_c = {:.4e} s, {}\n", names[r.a], names[r.b], r.contact_time,
-                   r.overdamped ? fmt::format("overdamped ({:.2f}× critical)",
-                                              r.damping / r.critical_damping)
-                                : fmt::format("e = {:.4f}", r.restitution));
-    }
+    fmt::print("jamdem run: output {}\n{}", config.output.directory, describe_system(config, resolved));
     std::fflush(stdout);
     const auto progress = [terminal](const RunProgress& p) {
         if (!terminal) return;

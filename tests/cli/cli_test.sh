@@ -25,9 +25,9 @@ expect() {  # expect CODE PATTERN -- ARGS...
 expect 0 "overdamped" -- regimes --size-ratio 0.15 --x-small 0.1
 expect 0 "N_L = 177" -- regimes --size-ratio 0.15 --x-small 0.1
 expect 0 "4.340082e-08" -- regimes --size-ratio 0.15 --x-small 0.1
-expect 2 "size-ratio.*(0, 1\]" -- regimes --size-ratio 1.5
-expect 2 "size-ratio.*(0, 1\]" -- regimes --size-ratio 0
-expect 2 "x-small.*\[0, 1\]" -- regimes --x-small -0.1
+expect 2 "size_ratio.*(0, 1\]" -- regimes --size-ratio 1.5
+expect 2 "size_ratio.*(0, 1\]" -- regimes --size-ratio 0
+expect 2 "x_small.*\[0, 1\]" -- regimes --x-small -0.1
 expect 2 "particles" -- regimes --particles 1
 expect 2 "restitution.*(0, 1\]" -- regimes --restitution 1.5
 expect 2 "--no-such-flag" -- regimes --no-such-flag

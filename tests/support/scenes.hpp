@@ -23,7 +23,8 @@ inline Snapshot random_system(std::size_t n, double size_ratio, double x_small, 
             kinds.push_back({r, material.density, s});
         }
     } else {
-        kinds = bidisperse_kinds({n, size_ratio, x_small}, material);
+        const BidisperseCounts c = bidisperse_counts(n, size_ratio, x_small);
+        kinds = bidisperse_kinds(c.large, c.small, size_ratio, material);
     }
     double solid = 0.0;
     for (const auto& k : kinds) solid += Particles::sphere_volume(k.radius);

@@ -12,8 +12,8 @@ namespace {
 
 std::vector<Vec3> compressed_positions(std::uint64_t seed) {
     const Material material;
-    const BidisperseSpec spec{800, 0.3, 0.3};
-    Snapshot s = random_packing(bidisperse_kinds(spec, material), 0.35, 0.01, seed);
+    const BidisperseCounts c = bidisperse_counts(800, 0.3, 0.3);
+    Snapshot s = random_packing(bidisperse_kinds(c.large, c.small, 0.3, material), 0.35, 0.01, seed);
     const auto masses = species_min_mass(s.particles, 2);
     const ContactModel model = make_contact_model(material, masses);
     const double dt = default_time_step(pair_regimes(model, masses, material.drag));

@@ -20,7 +20,8 @@ TEST(BidisperseCounts, MatchesTheTableOfThePhysicsNotes) {
 
 TEST(Snapshot, IsOverlapFreeAtTheRequestedPackingFraction) {
     const Material material;
-    const auto kinds = bidisperse_kinds({2000, 0.2, 0.3}, material);
+    const BidisperseCounts c = bidisperse_counts(2000, 0.2, 0.3);
+    const auto kinds = bidisperse_kinds(c.large, c.small, 0.2, material);
     const Snapshot s = random_packing(kinds, 0.3, 1e-3, 42);
     ASSERT_EQ(s.particles.size(), 2000u);
     EXPECT_NEAR(solid_volume(s.particles) / s.box.volume(), 0.3, 1e-12);
@@ -31,7 +32,7 @@ TEST(Snapshot, IsOverlapFreeAtTheRequestedPackingFraction) {
 }
 
 TEST(Snapshot, TooDenseStartIsAnInputErrorNamingTheKey) {
-    const auto kinds = bidisperse_kinds({300, 1.0, 0.0}, Material{});
+    const auto kinds = bidisperse_kinds(300, 0, 1.0, Material{});
     try {
         random_packing(kinds, 0.6, 0.0, 1, 2000);
         FAIL() << "placing 300 spheres at φ = 0.6 should fail";

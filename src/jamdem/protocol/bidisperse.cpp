@@ -4,14 +4,12 @@
 
 namespace jamdem {
 
-std::vector<ParticleKind> bidisperse_kinds(const BidisperseSpec& spec, const Material& material) {
-    const BidisperseCounts counts =
-        bidisperse_counts(spec.particles, spec.size_ratio, spec.x_small);
+std::vector<ParticleKind> bidisperse_kinds(std::size_t large, std::size_t small, double size_ratio,
+                                           const Material& material) {
     std::vector<ParticleKind> kinds;
-    kinds.reserve(spec.particles);
-    kinds.insert(kinds.end(), counts.large, {material.large_radius, material.density, 0});
-    kinds.insert(kinds.end(), counts.small,
-                 {material.large_radius * spec.size_ratio, material.density, 1});
+    kinds.reserve(large + small);
+    kinds.insert(kinds.end(), large, {material.large_radius, material.density, 0});
+    kinds.insert(kinds.end(), small, {material.large_radius * size_ratio, material.density, 1});
     return kinds;
 }
 

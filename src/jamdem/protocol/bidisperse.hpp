@@ -1,6 +1,6 @@
 #pragma once
 /// The paper's system: material and contact parameters (defaults are Petit et al. 2020, SI) and
-/// the bidisperse particle set built from (N, δ, X_S). Species 0 = large, 1 = small.
+/// the bidisperse particle set. Species 0 = large, 1 = small.
 #include <optional>
 #include <vector>
 
@@ -23,14 +23,10 @@ struct Material {
     double hertz_reference_overlap = 1e-5;  // α_ref [m] for Hertz contact times
 };
 
-struct BidisperseSpec {
-    std::size_t particles = 6000;  // N, total
-    double size_ratio = 1.0;       // δ = r_S / r_L in (0, 1]
-    double x_small = 0.0;          // X_S target, in [0, 1]
-};
-
-/// The particles to place, large first (the insertion order of the random start).
-std::vector<ParticleKind> bidisperse_kinds(const BidisperseSpec& spec, const Material& material);
+/// The particles to place, large first (the insertion order of the random start); small radius
+/// δ r_L.
+std::vector<ParticleKind> bidisperse_kinds(std::size_t large, std::size_t small, double size_ratio,
+                                           const Material& material);
 
 /// The contact model; with `restitution` set, γ_n of each pair follows from e and the pair's
 /// reduced mass (species_mass: smallest mass per species, as from species_min_mass()).

@@ -223,11 +223,8 @@ void Driver::prepare_directory(RunOutcome& outcome) {
 }
 
 void Driver::start_fresh() {
-    const Material& mat = config_.material;
-    std::vector<ParticleKind> kinds;
-    kinds.insert(kinds.end(), resolved_.large, {mat.large_radius, mat.density, 0});
-    kinds.insert(kinds.end(), resolved_.small,
-                 {mat.large_radius * config_.system.size_ratio, mat.density, 1});
+    const auto kinds = bidisperse_kinds(resolved_.large, resolved_.small,
+                                        config_.system.size_ratio, config_.material);
     Snapshot start = random_packing(kinds, config_.protocol.initial_phi,
                                     config_.protocol.initial_speed, config_.system.seed);
     sim_.emplace(std::move(start.particles), start.box, resolved_.model, params());
