@@ -324,6 +324,21 @@ TEST(Jamming, SteepRiseRightAboveJammingIsTheFirstJumpNotASecond) {
     EXPECT_TRUE(analyze_branch(states, no_skip).second_transition);
 }
 
+TEST(Jamming, RiseAtTheDensestEndIsNotASecondTransition) {
+    // n_S grows slowly, then steeply in the last interval below φ_max: no plateau follows, so
+    // it may be a rise that goes on above φ_max.
+    std::vector<BranchState> states = {{0.64, 0.0, 0.0, 0.0, 0.0}};
+    for (int k = 0; k <= 8; ++k) {
+        const double phi = 0.65 + 0.01 * k;
+        states.push_back({phi, 0.95, 0.01 * k + (k == 8 ? 0.3 : 0.0), 6.0, phi - 0.645});
+    }
+    EXPECT_FALSE(analyze_branch(states).second_transition);
+    states.push_back({0.74, 0.95, 0.39, 6.0, 0.095});  // a plateau after it: now a jump
+    const BranchAnalysis b = analyze_branch(states);
+    EXPECT_TRUE(b.second_transition);
+    EXPECT_NEAR(b.phi_jc, 0.725, 1e-12);
+}
+
 TEST(Jamming, BranchesThatDoNotBracketJamming) {
     std::vector<BranchState> loose = {{0.5, 0, 0, 0, 0}, {0.55, 0, 0, 0, 0}};
     EXPECT_EQ(analyze_branch(loose).status, JammingStatus::never_jammed);

@@ -82,9 +82,11 @@ BranchAnalysis analyze_branch(const std::vector<BranchState>& states,
     // with what the median slope of the other intervals (the continuous rise) gives over it.
     // The interval that starts at the first jammed state is skipped: its rise is the tail of
     // the first jump (at δ ≳ 0.3 n_S keeps climbing steeply right above φ_J), not a second one.
+    // The densest interval is not a candidate either: a rise there cannot be told from one that
+    // goes on above φ_max (no plateau is seen after it), but its slope joins the median.
     const std::size_t intervals = jammed_count - 1;
     const std::size_t skip = options.skip_first_intervals;
-    if (intervals < skip + 3) return out;
+    if (intervals < skip + 4) return out;
     out.second_candidate = true;
     std::vector<double> slopes(intervals);
     std::size_t steepest = skip;
@@ -92,6 +94,8 @@ BranchAnalysis analyze_branch(const std::vector<BranchState>& states,
         const BranchState& lo = states[first_jammed + k];
         const BranchState& hi = states[first_jammed + k + 1];
         slopes[k] = (hi.n_small - lo.n_small) / (hi.phi - lo.phi);
+    }
+    for (std::size_t k = skip; k + 1 < intervals; ++k) {
         if (slopes[k] > slopes[steepest]) steepest = k;
     }
     const BranchState& before = states[first_jammed + steepest];
