@@ -113,9 +113,10 @@ void sweep_command(const SweepOptions& options) {
 #endif
     const int jobs = options.jobs > 0 ? options.jobs
                                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    fmt::print("jamdem sweep: {} points ({} δ × {} X_S × {} seeds, δ = 1 once), {} at a time, "
-               "in {}/\n", total, sweep.size_ratios.size(), sweep.x_small.size(),
-               sweep.seeds.size(), jobs, sweep.directory);
+    fmt::print("jamdem sweep: {} points ({} δ × {} X_S × {} seeds; δ = 1 and X_S = 0 are one "
+               "monodisperse run per seed): {} runs, {} at a time, in {}/\n",
+               total, sweep.size_ratios.size(), sweep.x_small.size(), sweep.seeds.size(),
+               longest_first(points).size(), jobs, sweep.directory);
     std::fflush(stdout);
     const bool terminal = !options.quiet && isatty(fileno(stderr)) != 0;
     const auto progress = [&](const SweepProgress& p) {

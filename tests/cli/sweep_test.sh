@@ -11,13 +11,15 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 args=(-q "$configs/quick_diagram.toml" --set system.particles=400 --set protocol.phi_max=0.75
       --set protocol.phi_end=0.62 --set protocol.compression_rate=0.02
       --set protocol.decompression_rate=0.005 --set relaxation.max_steps=5000
-      --set "sweep.size_ratios=[0.5, 1.0]" --set "sweep.x_small=[0.2]" --set sweep.seeds=2)
+      --set "sweep.size_ratios=[0.5, 1.0]" --set "sweep.x_small=[0.0, 0.2]" --set sweep.seeds=2)
 # Columns without wall_seconds (18th), which is the only thing allowed to differ.
 table() { cut -d, -f1-17,19 "$1"; }
 
 "$jamdem" sweep "${args[@]}" -j 1 -o "$work/serial" >/dev/null || fail "serial sweep failed"
 "$jamdem" sweep "${args[@]}" -j 2 -o "$work/parallel" >/dev/null || fail "parallel sweep failed"
-[ "$(grep -c '^0.5,\|^1,' "$work/serial/points.csv")" -eq 4 ] || fail "expected 4 points"
+[ "$(grep -c '^0.5,\|^1,' "$work/serial/points.csv")" -eq 6 ] || fail "expected 6 points"
+[ "$(ls "$work/serial/points" | wc -l)" -eq 4 ] || fail "expected 4 runs (X_S = 0 shared by every δ)"
+grep -q '^0.5,0,1,.*,points/d1_x0_s1$' "$work/serial/points.csv" || fail "(0.5, 0) should read the run d1_x0_s1"
 cmp -s <(table "$work/serial/points.csv") <(table "$work/parallel/points.csv") \
     && echo "ok: points.csv identical for -j 1 and -j 2" || fail "-j 1 and -j 2 differ"
 cmp -s "$work/serial/summary.csv" "$work/parallel/summary.csv" \

@@ -10,6 +10,7 @@
 #include <map>
 #include <mutex>
 #include <numeric>
+#include <set>
 #include <thread>
 
 #include "jamdem/analysis/furnas.hpp"
@@ -41,9 +42,11 @@ std::vector<SweepPoint> sweep_points(const SweepConfig& sweep) {
                 p.size_ratio = d;
                 p.x_small = x;
                 p.seed = seed;
-                p.name = fmt::format("d{:.4g}_x{:.4g}_s{}", d, x, seed);
+                // X_S = 0 is the monodisperse packing whatever δ: one run serves every δ.
+                const double run_ratio = x == 0.0 ? 1.0 : d;
+                p.name = fmt::format("d{:.4g}_x{:.4g}_s{}", run_ratio, x, seed);
                 p.config = sweep.base;
-                p.config.system.size_ratio = d;
+                p.config.system.size_ratio = run_ratio;
                 p.config.system.x_small = x;
                 p.config.system.seed = seed;
                 p.config.output.directory = (fs::path(sweep.directory) / "points" / p.name).string();
@@ -75,12 +78,14 @@ PointResult run_point(const SweepPoint& point) {
 
 std::vector<std::size_t> longest_first(const std::vector<SweepPoint>& points) {
     std::vector<double> cost(points.size());
+    std::vector<std::size_t> order;
+    std::set<std::string> names;
     for (std::size_t i = 0; i < points.size(); ++i) {
+        if (!names.insert(points[i].name).second) continue;  // a run shared with an earlier point
         const ResolvedRun r = resolve_run(points[i].config);
         cost[i] = static_cast<double>(r.large + r.small) * r.reference_contact_time / r.time_step;
+        order.push_back(i);
     }
-    std::vector<std::size_t> order(points.size());
-    std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
     return order;
@@ -165,21 +170,36 @@ std::vector<PointResult> run_sweep(const SweepConfig& sweep, int jobs,
             if (report) {
                 SweepProgress p;
                 p.done = done;
-                p.total = points.size();
+                p.total = order.size();
                 const double elapsed =
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
                 if (session_points > 0) {
                     p.eta_seconds = elapsed / static_cast<double>(done) *
-                                    static_cast<double>(points.size() - done);
+                                    static_cast<double>(order.size() - done);
                 }
                 report(p);
             }
         }
     };
-    const int threads = std::max(1, std::min<int>(jobs, static_cast<int>(points.size())));
+    const int threads = std::max(1, std::min<int>(jobs, static_cast<int>(order.size())));
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
+    // Points that share a run with one computed above read it back (it reports completion).
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (finished[i] || !errors[i].empty()) continue;
+        try {
+            results[i] = run_point(points[i]);
+            finished[i] = true;
+        } catch (const std::exception& e) {
+            errors[i] = e.what();
+        }
+    }
+    std::vector<PointResult> all;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (finished[i]) all.push_back(results[i]);
+    }
+    write_sweep_tables(sweep, all);
 
     std::string failed;
     for (std::size_t i = 0; i < points.size(); ++i) {

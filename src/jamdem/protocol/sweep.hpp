@@ -4,7 +4,8 @@
 /// point is an ordinary run, a sweep resumes for free: finished points report completion,
 /// unfinished ones resume from their checkpoints. The tables (points.csv, summary.csv,
 /// furnas.csv) are derived from the points and rewritten atomically after every finished point.
-/// δ = 1 is monodisperse whatever X_S, so it gets the single point X_S = 0.
+/// δ = 1 is monodisperse whatever X_S, so it gets the single point X_S = 0; X_S = 0 is
+/// monodisperse whatever δ, so all its points share the run d1_x0_s<seed>.
 #include <functional>
 #include <string>
 #include <vector>
@@ -43,8 +44,9 @@ struct PointResult {
 /// one cannot run (e.g. too few particles for its box).
 std::vector<SweepPoint> sweep_points(const SweepConfig& sweep);
 
-/// Point indices, most expensive first (particles × steps per contact time), so that the long
-/// points start early and the short ones fill the gaps.
+/// Indices of the points that own a run (the first of those sharing one), most expensive first
+/// (particles × steps per contact time), so that the long points start early and the short
+/// ones fill the gaps.
 std::vector<std::size_t> longest_first(const std::vector<SweepPoint>& points);
 
 /// Runs (or resumes, or reads back if finished) one point.
