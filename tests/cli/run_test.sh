@@ -49,6 +49,11 @@ out=$("$jamdem" run -q "$configs/quickstart.toml" -o "$work/overlap" --set syste
 args=(-q "$configs/quickstart.toml" --set system.particles=300
       --set output.checkpoint_every=3000 --set protocol.phi_end=0.62)
 "$jamdem" run "${args[@]}" -o "$work/straight" >/dev/null || fail "straight run failed"
+"$jamdem" run "${args[@]}" -o "$work/three" --set output.threads=3 >/dev/null || fail "3-thread run failed"
+for f in states.csv timeseries.csv; do
+    cmp -s "$work/straight/$f" "$work/three/$f" && echo "ok: $f identical with 3 relaxation threads" \
+        || fail "$f depends on the thread count"
+done
 "$jamdem" run "${args[@]}" -o "$work/killed" >/dev/null &
 pid=$!
 for _ in $(seq 1 600); do

@@ -141,7 +141,7 @@ public:
           dir_(config.output.directory) {
         workers_ = config.output.threads > 0
                        ? config.output.threads
-                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
+                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
         min_radius_ = resolved_.small > 0 ? config.material.large_radius * config.system.size_ratio
                                           : config.material.large_radius;
     }

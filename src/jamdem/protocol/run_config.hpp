@@ -52,7 +52,7 @@ struct OutputConfig {
     std::uint64_t timeseries_every = 2000;   // steps between time-series rows
     std::uint64_t checkpoint_every = 500000;  // steps between checkpoints (also at phase ends)
     std::uint64_t snapshot_every = 10;       // every k-th static state gets a snapshot (0: none)
-    int threads = 0;                         // relaxation workers; 0 = hardware threads − 1, ≥ 1
+    int threads = 0;  // relaxation workers; 0 = hardware threads (the branch mostly waits on them)
 };
 
 /// Limits that stop a run going wrong (SimulationError with particle, step and advice).
