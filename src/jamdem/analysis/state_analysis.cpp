@@ -57,7 +57,10 @@ BranchState branch_state(const StateAnalysis& state) {
     auto fraction = [&](std::size_t species) {
         return species < state.network.size() ? state.network[species].fraction : 0.0;
     };
-    return {state.phi, fraction(0), fraction(1), state.z_network, state.pressure_dimensionless};
+    // Without large particles (X_S = 1) the small ones carry the network.
+    const bool large_present = !state.network.empty() && state.network[0].particles > 0;
+    return {state.phi, large_present ? fraction(0) : fraction(1), fraction(1), state.z_network,
+            state.pressure_dimensionless};
 }
 
 }  // namespace jamdem

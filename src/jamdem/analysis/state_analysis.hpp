@@ -51,7 +51,8 @@ struct StateAnalysis {
 StateAnalysis analyze_state(const Snapshot& snapshot, const ContactModel& model,
                             const StateAnalysisOptions& options = {});
 
-/// The record analyze_branch() reads: n_L (species 0), n_S (species 1; 0 if absent), Z* and
+/// The record analyze_branch() reads: n_L (species 0; n_S when there are no large particles,
+/// so that a packing of small spheres alone jams too), n_S (species 1; 0 if absent), Z* and
 /// p·d_L/k_n.
 BranchState branch_state(const StateAnalysis& state);
 
