@@ -1,8 +1,6 @@
 #!/usr/bin/env bash
 # CLI behaviour: valid commands exit 0, bad input exits 2 with one line naming the option.
-set -u
-jamdem=$1
-failures=0
+source "$(dirname "$0")/common.sh" "$@"
 
 expect() {  # expect CODE PATTERN -- ARGS...
     local code=$1 pattern=$2
@@ -11,14 +9,14 @@ expect() {  # expect CODE PATTERN -- ARGS...
     out=$("$jamdem" "$@" 2>&1)
     rc=$?
     if [ "$rc" -ne "$code" ]; then
-        echo "FAIL: jamdem $* exited $rc, expected $code"; echo "$out"; failures=$((failures + 1))
+        fail "jamdem $* exited $rc, expected $code"; echo "$out"
     elif ! grep -q -- "$pattern" <<<"$out"; then
-        echo "FAIL: jamdem $* output lacks '$pattern'"; echo "$out"; failures=$((failures + 1))
+        fail "jamdem $* output lacks '$pattern'"; echo "$out"
     else
         echo "ok: jamdem $*"
     fi
     if [ "$code" -eq 2 ] && [ "$(wc -l <<<"$out")" -ne 1 ]; then
-        echo "FAIL: jamdem $* error is not one line"; echo "$out"; failures=$((failures + 1))
+        fail "jamdem $* error is not one line"; echo "$out"
     fi
 }
 
@@ -33,28 +31,25 @@ expect 2 "restitution.*(0, 1\]" -- regimes --restitution 1.5
 expect 2 "--no-such-flag" -- regimes --no-such-flag
 
 data=$(cd "$(dirname "$0")/../data" && pwd)
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
 expect 0 "contacts = 947" -- analyze "$data/lammps_frames.dump.gz" --frame 1
 expect 0 "Z_SL = 2.6400" -- analyze "$data/lammps_frames.dump.gz" --frame 1
 expect 0 "rattlers = 52, Z\* = 6.7581" -- analyze "$data/lammps_scaled.dump"
-expect 0 "frame 1 " -- analyze "$data/lammps_frames.dump.gz" --json "$scratch/a.json"
-if grep -q '"z_network"' "$scratch/a.json" && grep -q '"timestep": 62000' "$scratch/a.json"; then
+expect 0 "frame 1 " -- analyze "$data/lammps_frames.dump.gz" --json "$work/a.json"
+if grep -q '"z_network"' "$work/a.json" && grep -q '"timestep": 62000' "$work/a.json"; then
     echo "ok: analyze --json wrote the frames"
 else
-    echo "FAIL: analyze --json output lacks the frames"; failures=$((failures + 1))
+    fail "analyze --json output lacks the frames"
 fi
 expect 0 "N = 3, phi = 0.001113, contacts = 0" -- analyze "$data/three_spheres.data"
 expect 2 "frame.*\[0, 1\]" -- analyze "$data/lammps_frames.dump.gz" --frame 2
 expect 2 "threshold" -- analyze "$data/lammps_frames.dump.gz" --threshold -1
 expect 2 "stiffness" -- analyze "$data/lammps_frames.dump.gz" --stiffness 0
-printf 'ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n1 1 0.1 0.1 0.1 0.05\n' >"$scratch/cut.dump"
-expect 2 "cut.dump:10: file ends after 1 of 2 atoms" -- analyze "$scratch/cut.dump"
+printf 'ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n1 1 0.1 0.1 0.1 0.05\n' >"$work/cut.dump"
+expect 2 "cut.dump:10: file ends after 1 of 2 atoms" -- analyze "$work/cut.dump"
 expect 2 "no_such_file" -- analyze "$data/no_such_file.dump"
 expect 0 "X_S\* = .* = 0.2647, phi = .* = 0.8704" -- furnas
 expect 0 "0.5000    1.2800    0.7805    0.7805" -- furnas --step 0.1
 expect 2 "phi-rcp.*(0, 1)" -- furnas --phi-rcp 1.5
 expect 2 "step.*\[1e-4, 1\]" -- furnas --step 0
 
-echo "$failures failed"
-[ "$failures" -eq 0 ]
+finish

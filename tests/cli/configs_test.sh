@@ -2,12 +2,7 @@
 # Smoke test: every example config runs to completion, shrunk by overrides to a few seconds.
 # Run configs go through `jamdem run`, sweep configs (with a [sweep] section) through
 # `jamdem sweep` reduced to one point.
-set -u
-jamdem=$1
-configs=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
+source "$(dirname "$0")/common.sh" "$@"
 shrink=(--set system.particles=2000 --set protocol.phi_max=0.70 --set protocol.phi_end=0.66
         --set protocol.delta_phi=0.01 --set protocol.compression_rate=0.05
         --set protocol.decompression_rate=0.01 --set relaxation.max_steps=2000)
@@ -29,8 +24,7 @@ for config in "$configs"/*.toml; do
     if [ "$rc" -eq 0 ] && [ -f "$table" ] && [ "$(grep -c '^[0-9]' "$states")" -ge 4 ]; then
         echo "ok: $name"
     else
-        echo "FAIL: $name"; cat "$work/$name.log"; failures=$((failures + 1))
+        fail "$name"; cat "$work/$name.log"
     fi
 done
-echo "$failures failed"
-[ "$failures" -eq 0 ]
+finish

@@ -1,13 +1,7 @@
 #!/usr/bin/env bash
 # `jamdem run` as a user meets it: bad configs exit 2 with one line and leave no output; a run
 # killed mid-way resumes to results identical, byte for byte, to an uninterrupted run.
-set -u
-jamdem=$1
-configs=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/common.sh" "$@"
 
 bad() {  # bad PATTERN -- ARGS...: exit 2, one line matching PATTERN, no run directory
     local pattern=$1
@@ -82,5 +76,4 @@ out=$("$jamdem" run -q "$configs/quickstart.toml" -o "$work/killed" 2>&1 >/dev/n
 [ "$rc" -eq 2 ] && grep -q "different configuration" <<<"$out" && echo "ok: foreign run refused" \
     || fail "foreign config: rc $rc: $out"
 
-echo "$failures failed"
-[ "$failures" -eq 0 ]
+finish

@@ -1,13 +1,7 @@
 #!/usr/bin/env bash
 # `jamdem sweep`: results do not depend on --jobs; a sweep killed mid-way resumes without
 # recomputing or losing a finished point, and ends with the same tables as a straight sweep.
-set -u
-jamdem=$1
-configs=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/common.sh" "$@"
 args=(-q "$configs/quick_diagram.toml" --set system.particles=400 --set protocol.phi_max=0.75
       --set protocol.phi_end=0.62 --set protocol.compression_rate=0.02
       --set protocol.decompression_rate=0.005 --set relaxation.max_steps=5000
@@ -45,5 +39,4 @@ sleep 1
 cmp -s <(table "$work/serial/points.csv") <(table "$work/killed/points.csv") \
     && echo "ok: killed and resumed sweep equals the straight one" || fail "resumed sweep differs"
 
-echo "$failures failed"
-[ "$failures" -eq 0 ]
+finish
