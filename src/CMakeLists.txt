@@ -7,6 +7,7 @@ add_library(jamdem_core
   jamdem/analysis/state_analysis.cpp
   jamdem/io/analysis_report.cpp
   jamdem/contact/regime.cpp
+  jamdem/dynamics/fire.cpp
   jamdem/dynamics/simulation.cpp
   jamdem/io/config.cpp
   jamdem/io/lammps_data.cpp

@@ -5,6 +5,7 @@ add_executable(jamdem_tests
   physics/collision_test.cpp
   physics/conservation_test.cpp
   physics/derivative_test.cpp
+  physics/fire_test.cpp
   protocol/run_test.cpp
   unit/analysis_test.cpp
   unit/determinism_test.cpp

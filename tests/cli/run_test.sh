@@ -40,39 +40,50 @@ out=$("$jamdem" run -q "$configs/quickstart.toml" -o "$work/overlap" --set syste
     || fail "overlap stop: rc $rc: $out"
 
 # Kill and resume: the same small run, once straight through, once killed after a checkpoint.
-args=(-q "$configs/quickstart.toml" --set system.particles=300
-      --set output.checkpoint_every=3000 --set protocol.phi_end=0.62)
-"$jamdem" run "${args[@]}" -o "$work/straight" >/dev/null || fail "straight run failed"
-"$jamdem" run "${args[@]}" -o "$work/three" --set output.threads=3 >/dev/null || fail "3-thread run failed"
-for f in states.csv timeseries.csv; do
-    cmp -s "$work/straight/$f" "$work/three/$f" && echo "ok: $f identical with 3 relaxation threads" \
-        || fail "$f depends on the thread count"
-done
-"$jamdem" run "${args[@]}" -o "$work/killed" >/dev/null &
-pid=$!
-for _ in $(seq 1 600); do
-    [ -f "$work/killed/checkpoint.bin" ] && grep -q "^[0-9]" "$work/killed/states.csv" 2>/dev/null && break
-    sleep 0.05
-done
-kill -9 "$pid" 2>/dev/null
-wait "$pid" 2>/dev/null
-[ -f "$work/killed/summary.json" ] && fail "the run finished before it could be killed"
-out=$("$jamdem" run "${args[@]}" -o "$work/killed")
-grep -q "resumed" <<<"$out" || fail "second run did not resume: $out"
-cmp -s <(grep -v '^directory' "$work/straight/config.toml") <(grep -v '^directory' "$work/killed/config.toml") \
-    || fail "config.toml differs beyond output.directory"
-for f in states.csv timeseries.csv; do
-    cmp -s "$work/straight/$f" "$work/killed/$f" && echo "ok: $f identical after kill and resume" \
-        || fail "$f differs after kill and resume"
-done
-for f in "$work/straight/snapshots/"*; do
-    cmp -s "$f" "$work/killed/snapshots/$(basename "$f")" || fail "snapshot $(basename "$f") differs"
-done
-out=$("$jamdem" run "${args[@]}" -o "$work/killed")
-grep -q "already complete" <<<"$out" || fail "third run did not report completion: $out"
+kill_and_resume() {  # kill_and_resume NAME ARGS...
+    local name=$1
+    shift
+    local args=("$@")
+    local straight="$work/$name.straight" killed="$work/$name.killed"
+    "$jamdem" run "${args[@]}" -o "$straight" >/dev/null || fail "$name: straight run failed"
+    "$jamdem" run "${args[@]}" -o "$work/$name.three" --set output.threads=3 >/dev/null \
+        || fail "$name: 3-thread run failed"
+    for f in states.csv timeseries.csv; do
+        cmp -s "$straight/$f" "$work/$name.three/$f" \
+            && echo "ok: $name: $f identical with 3 relaxation threads" \
+            || fail "$name: $f depends on the thread count"
+    done
+    "$jamdem" run "${args[@]}" -o "$killed" >/dev/null &
+    local pid=$!
+    for _ in $(seq 1 600); do
+        [ -f "$killed/checkpoint.bin" ] && grep -q "^[0-9]" "$killed/states.csv" 2>/dev/null && break
+        sleep 0.05
+    done
+    kill -9 "$pid" 2>/dev/null
+    wait "$pid" 2>/dev/null
+    [ -f "$killed/summary.json" ] && fail "$name: the run finished before it could be killed"
+    local out
+    out=$("$jamdem" run "${args[@]}" -o "$killed")
+    grep -q "resumed" <<<"$out" || fail "$name: second run did not resume: $out"
+    cmp -s <(grep -v '^directory' "$straight/config.toml") <(grep -v '^directory' "$killed/config.toml") \
+        || fail "$name: config.toml differs beyond output.directory"
+    for f in states.csv timeseries.csv; do
+        cmp -s "$straight/$f" "$killed/$f" && echo "ok: $name: $f identical after kill and resume" \
+            || fail "$name: $f differs after kill and resume"
+    done
+    for f in "$straight/snapshots/"*; do
+        cmp -s "$f" "$killed/snapshots/$(basename "$f")" || fail "$name: snapshot $(basename "$f") differs"
+    done
+    out=$("$jamdem" run "${args[@]}" -o "$killed")
+    grep -q "already complete" <<<"$out" || fail "$name: third run did not report completion: $out"
+}
+kill_and_resume dynamic -q "$configs/quickstart.toml" --set system.particles=300 \
+    --set output.checkpoint_every=3000 --set protocol.phi_end=0.62
+kill_and_resume quasistatic -q "$configs/energy_minimisation.toml" --set system.particles=300 \
+    --set output.checkpoint_every=3000 --set protocol.phi_end=0.62
 
 # A different configuration must not resume someone else's run.
-out=$("$jamdem" run -q "$configs/quickstart.toml" -o "$work/killed" 2>&1 >/dev/null); rc=$?
+out=$("$jamdem" run -q "$configs/quickstart.toml" -o "$work/dynamic.killed" 2>&1 >/dev/null); rc=$?
 [ "$rc" -eq 2 ] && grep -q "different configuration" <<<"$out" && echo "ok: foreign run refused" \
     || fail "foreign config: rc $rc: $out"
 

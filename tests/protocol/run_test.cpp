@@ -57,6 +57,46 @@ TEST(Run, MonodisperseBranchJamsNearPointSixFour) {
     fs::remove_all(dir);
 }
 
+// The second protocol: quasistatic jumps with FIRE minimisation. Minimised states are exactly
+// force-balanced, so the network just above φ_J is isostatic: Z* → 2d = 6 (minus the d
+// global translations of a periodic system, 6/N_nr).
+TEST(Run, EnergyMinimisationJamsIsostatically) {
+    const fs::path dir = fs::temp_directory_path() / "jamdem_run_test_fire";
+    fs::remove_all(dir);
+    const RunConfig config = parse_config(R"(
+        [system]
+        particles = 500
+        seed = 3
+        [protocol]
+        kind = "quasistatic"
+        phi_max = 0.70
+        phi_end = 0.62
+        delta_phi = 0.002
+        [relaxation]
+        method = "fire"
+        [output]
+        snapshot_every = 0
+    )", "test", {"output.directory=" + dir.string()});
+    const RunOutcome outcome = execute_run(config);
+    const BranchAnalysis& b = outcome.branch;
+    ASSERT_EQ(b.status, JammingStatus::found);
+    std::printf("FIRE, N = 500: φ_J = %.4f ± %.4f (pressure fit %.4f), Z* = %.3f\n", b.phi_j,
+                b.phi_j_resolution, b.phi_j_pressure, b.z_network);
+    EXPECT_GT(b.phi_j, 0.62);
+    EXPECT_LT(b.phi_j, 0.67);
+    EXPECT_NEAR(b.phi_j_pressure, b.phi_j, 0.003);
+    for (const StaticState& s : outcome.states) {
+        EXPECT_TRUE(s.converged) << "φ = " << s.phi;
+        EXPECT_EQ(s.kinetic_energy, 0.0);
+        if (s.n_large > 0.0) {
+            const double network = s.n_large * 500.0;
+            EXPECT_GE(s.z_network, 6.0 - 6.0 / network - 1e-12) << "φ = " << s.phi;
+        }
+    }
+    EXPECT_LT(b.z_network, 6.3);  // the loosest jammed state is nearly isostatic
+    fs::remove_all(dir);
+}
+
 TEST(Config, ResolvedTomlRoundTrips) {
     RunConfig c = parse_config("[system]\nsize_ratio = 0.15\nx_small = 0.1\n[material]\n"
                                "restitution = 0.5\nlaw = \"hertz\"\n[protocol]\nramp = \"cosine\"\n",

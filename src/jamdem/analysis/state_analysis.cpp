@@ -16,7 +16,14 @@ StateAnalysis analyze_state(const Snapshot& snapshot, const ContactModel& model,
     out.contacts = contacts.pairs.size();
     out.by_species = count_by_species(p, contacts);
 
-    const ForceNetwork force_network = remove_rattlers(contacts, options.min_contacts);
+    // The pair loop counts every pair with α > 0 (the force law's support), whatever the
+    // contact threshold: the pressure is a property of the forces, not of the network rule.
+    const ForceTotals totals = measure_contacts(model, snapshot.box, options.strain_rate,
+                                                candidates, p);
+    const bool no_network = totals.potential_energy <=
+                            static_cast<double>(p.size()) * options.network_energy_floor;
+    ForceNetwork force_network = remove_rattlers(contacts, options.min_contacts);
+    if (no_network) force_network = {std::vector<std::uint8_t>(p.size(), 0), {}, 0, 0};
     out.rattlers = p.size() - force_network.size;
     out.z_network = force_network.size == 0
                         ? 0.0
@@ -34,10 +41,6 @@ StateAnalysis analyze_state(const Snapshot& snapshot, const ContactModel& model,
                                             static_cast<double>(s.particles);
     }
 
-    // The pair loop counts every pair with α > 0 (the force law's support), whatever the
-    // contact threshold: the pressure is a property of the forces, not of the network rule.
-    const ForceTotals totals = measure_contacts(model, snapshot.box, options.strain_rate,
-                                                candidates, p);
     for (Index i = 0; i < p.size(); ++i) {
         out.kinetic_energy += 0.5 * norm2(p.velocity[i]) / p.inv_mass[i];
     }

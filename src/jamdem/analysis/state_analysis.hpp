@@ -20,6 +20,10 @@ struct StateAnalysisOptions {
     double large_diameter = 0.0;  // d_L [m] for p·d_L/k_n; 0: twice the largest radius
     double stiffness = 0.0;       // k_n [N/m] for p·d_L/k_n; 0: the model's linearised L–L value
     double strain_rate = 0.0;     // isotropic true strain rate [1/s] for the dashpot's affine part
+    /// A state with E_pot ≤ N × this [J] has no force network (every particle a rattler),
+    /// whatever its residual overlaps: O'Hern et al. (PRE 68, 011306, 2003)'s jamming criterion
+    /// for minimised states. 0: the rattler rule alone decides.
+    double network_energy_floor = 0.0;
 };
 
 /// Per-species share of the force network.

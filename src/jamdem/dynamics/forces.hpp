@@ -21,6 +21,7 @@ struct ForceTotals {
     double potential_energy = 0.0;  // Σ U(α) [J]
     double virial = 0.0;            // Σ f_ij · r_ij over contacts [J]; P = (2 E_kin + W) / (3V)
     std::size_t contacts = 0;       // pairs with α > 0
+    double force_sum = 0.0;         // Σ |f_ij| over contacts [N]
     double max_relative_overlap = 0.0;  // max α / min(R_i, R_j)
 };
 
@@ -70,6 +71,7 @@ ForceTotals pair_loop(const Law& law, const ContactTable& table, const PeriodicB
             if constexpr (kMeasure) {
                 totals.potential_energy += law.energy(c, overlap);
                 totals.virial += f * r;
+                totals.force_sum += std::abs(f);
                 ++totals.contacts;
                 totals.max_relative_overlap = std::max(
                     totals.max_relative_overlap, overlap / std::min(radius_i, radius[j]));

@@ -63,6 +63,14 @@ void Simulation::step(double strain_rate) {
     ++step_count_;
 }
 
+void Simulation::deform(double factor) {
+    deform_affinely(box_, particles_.position, factor);
+    for (auto& v : particles_.velocity) v = {};
+    if (neighbors_.needs_rebuild(particles_, box_)) rebuild_neighbors();
+    strain_rate_ = 0.0;
+    evaluate_forces(0.0);
+}
+
 void Simulation::run(std::uint64_t steps, double strain_rate) {
     for (std::uint64_t s = 0; s < steps; ++s) step(strain_rate);
 }

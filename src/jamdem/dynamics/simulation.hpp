@@ -26,6 +26,19 @@ struct Observables {
     double max_relative_overlap = 0.0;  // max α / min(R_i, R_j)
 };
 
+/// When FIRE minimisation stops (see Simulation::minimize).
+struct MinimizeSettings {
+    double force_ratio = 1e-4;    // converged: RMS net force ≤ this × mean contact force,
+    double energy_floor = 0.0;    // or E_pot ≤ N × this [J], or no contact left (unjammed)
+    std::uint64_t max_steps = 0;  // give up after these steps
+    std::uint64_t check_every = 100;
+};
+
+struct MinimizeResult {
+    std::uint64_t steps = 0;
+    bool converged = false;
+};
+
 struct SimulationParams {
     double time_step = 0.0;  // [s], checked by check_time_step() beforehand
     double drag = 0.0;       // background drag γ_b [kg/s]
@@ -52,6 +65,13 @@ public:
     /// (negative compresses).
     void step(double strain_rate = 0.0);
     void run(std::uint64_t steps, double strain_rate = 0.0);
+    /// Scales the box and every position by `factor` at once (a quasistatic jump), at rest.
+    void deform(double factor);
+    /// Minimises the elastic energy at fixed box by FIRE 2.0 (Bitzek et al. 2006; Guénolé et
+    /// al. 2020, semi-implicit Euler): the dashpots and the drag are ignored, and each particle's
+    /// inertia is m (R_max/R), so that a large sphere touching many small ones relaxes at the
+    /// same pace as they do. Ends at rest; steps count in step_count().
+    MinimizeResult minimize(const MinimizeSettings& settings);
 
     const Particles& particles() const { return particles_; }
     const PeriodicBox& box() const { return box_; }

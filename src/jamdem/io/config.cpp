@@ -150,6 +150,12 @@ std::string quoted(const std::string& text) {
 
 const char* law_name(LawKind law) { return law == LawKind::linear ? "linear" : "hertz"; }
 const char* ramp_name(Ramp ramp) { return ramp == Ramp::constant ? "constant" : "cosine"; }
+const char* kind_name(ProtocolKind kind) {
+    return kind == ProtocolKind::dynamic ? "dynamic" : "quasistatic";
+}
+const char* method_name(RelaxationMethod method) {
+    return method == RelaxationMethod::damped ? "damped" : "fire";
+}
 
 
 toml::table parse_toml(const std::string& text, const std::string& origin,
@@ -214,6 +220,10 @@ RunConfig config_from_table(const toml::table& root, const std::string& origin) 
     dyn.reject_unknown();
 
     Section pro(root, "protocol", origin);
+    c.protocol.kind = pro.choice("kind", kind_name(c.protocol.kind), {"dynamic", "quasistatic"}) ==
+                              "dynamic"
+                          ? ProtocolKind::dynamic
+                          : ProtocolKind::quasistatic;
     pro.real("initial_phi", c.protocol.initial_phi, 0.0, 0.5, true, true);
     pro.real("initial_speed", c.protocol.initial_speed, 0.0, kInf, false, true);
     pro.real("phi_max", c.protocol.phi_max, 0.0, 1.0, true, true);
@@ -236,8 +246,14 @@ RunConfig config_from_table(const toml::table& root, const std::string& origin) 
     }
 
     Section rel(root, "relaxation", origin);
+    c.relaxation.method = rel.choice("method", method_name(c.relaxation.method),
+                                     {"damped", "fire"}) == "damped"
+                              ? RelaxationMethod::damped
+                              : RelaxationMethod::fire;
     rel.real("kinetic_ratio", c.relaxation.kinetic_ratio, 0.0, 1.0, true);
+    rel.real("force_ratio", c.relaxation.force_ratio, 0.0, 1.0, true);
     rel.real("kinetic_floor", c.relaxation.kinetic_floor, 0.0, 1.0, true);
+    rel.real("potential_floor", c.relaxation.potential_floor, 0.0, 1.0, true);
     rel.integer("max_steps", c.relaxation.max_steps, 1, kMaxSteps);
     rel.integer("check_every", c.relaxation.check_every, 1, 1000000);
     rel.reject_unknown();
@@ -385,6 +401,7 @@ std::string to_toml(const RunConfig& c) {
     s += fmt::format("time_step = {}\n", real(c.dynamics.time_step));
     s += fmt::format("skin = {}\n", real(c.dynamics.skin));
     s += "\n[protocol]\n";
+    s += fmt::format("kind = \"{}\"\n", kind_name(c.protocol.kind));
     s += fmt::format("initial_phi = {}\n", real(c.protocol.initial_phi));
     s += fmt::format("initial_speed = {}\n", real(c.protocol.initial_speed));
     s += fmt::format("phi_max = {}\n", real(c.protocol.phi_max));
@@ -394,8 +411,11 @@ std::string to_toml(const RunConfig& c) {
     s += fmt::format("phi_end = {}\n", real(c.protocol.phi_end));
     s += fmt::format("delta_phi = {}\n", real(c.protocol.delta_phi));
     s += "\n[relaxation]\n";
+    s += fmt::format("method = \"{}\"\n", method_name(c.relaxation.method));
     s += fmt::format("kinetic_ratio = {}\n", real(c.relaxation.kinetic_ratio));
+    s += fmt::format("force_ratio = {}\n", real(c.relaxation.force_ratio));
     s += fmt::format("kinetic_floor = {}\n", real(c.relaxation.kinetic_floor));
+    s += fmt::format("potential_floor = {}\n", real(c.relaxation.potential_floor));
     s += fmt::format("max_steps = {}\n", c.relaxation.max_steps);
     s += fmt::format("check_every = {}\n", c.relaxation.check_every);
     s += "\n[health]\n";

@@ -12,6 +12,18 @@ bool is_static(const Observables& o, std::size_t particles, const RelaxationConf
 
 RelaxationResult relax(Simulation& sim, const RelaxationConfig& config, double energy_scale) {
     RelaxationResult result;
+    if (config.method == RelaxationMethod::fire) {
+        MinimizeSettings settings;
+        settings.force_ratio = config.force_ratio;
+        settings.energy_floor = config.potential_floor * energy_scale;
+        settings.max_steps = config.max_steps;
+        settings.check_every = config.check_every;
+        const MinimizeResult m = sim.minimize(settings);
+        result.steps = m.steps;
+        result.converged = m.converged;
+        result.final = sim.observe();
+        return result;
+    }
     const std::size_t n = sim.particles().size();
     for (;;) {
         result.final = sim.observe();

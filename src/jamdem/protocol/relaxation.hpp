@@ -1,9 +1,12 @@
 #pragma once
-/// Relaxation to a static state at fixed volume: plain damped dynamics (the drag and dashpots
-/// of the model) until the kinetic energy is negligible. The criterion (RelaxationConfig):
+/// Relaxation to a static state at fixed volume, by one of two methods (RelaxationConfig):
+/// damped: plain damped dynamics (the drag and dashpots of the model) until
 ///   E_kin ≤ kinetic_ratio · E_pot   (a state with a force network), or
-///   E_kin ≤ N · kinetic_floor · k_n d_L²   (a state without one: E_pot ≈ 0),
-/// checked every check_every steps, at most max_steps steps.
+///   E_kin ≤ N · kinetic_floor · k_n d_L²   (a state without one: E_pot ≈ 0);
+/// fire: FIRE energy minimisation (Simulation::minimize) until the RMS net force is
+///   force_ratio × the mean contact force, or E_pot ≤ N · potential_floor · k_n d_L², or no
+///   contact is left.
+/// Checked every check_every steps, at most max_steps steps.
 #include <cstdint>
 
 #include "jamdem/dynamics/simulation.hpp"

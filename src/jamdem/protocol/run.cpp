@@ -164,7 +164,12 @@ private:
     /// Starts decompression segment `segment`; false when its end would fall below φ_end.
     bool begin_segment(std::uint64_t segment);
     void advance_schedule();  // one step of a compression or decompression schedule
-    void sample_state(std::uint64_t index);
+    /// Quasistatic protocol: jumps affinely to φ = `phi` and relaxes there.
+    RelaxationResult jump_to(double phi);
+    /// Relaxes a copy of the branch (unless `relaxed` says the branch is already relaxed) and
+    /// analyses it on a worker thread.
+    void sample_state(std::uint64_t index, std::optional<RelaxationResult> relaxed = {});
+    void report_jump();
     void collect(bool wait_all);
     void after_step();
     void check_health(const Observables& o) const;
@@ -186,6 +191,7 @@ private:
     double session_wall_at_load_ = 0.0;
     std::chrono::steady_clock::time_point last_report_ = session_start_;
     std::uint64_t last_report_step_ = 0;
+    std::uint64_t last_checkpoint_step_ = 0;
 };
 
 void Driver::prepare_directory(RunOutcome& outcome) {
@@ -273,6 +279,36 @@ void Driver::advance_schedule() {
     sim_->step(strain_rate);
     ++cursor_.phase_steps;
     after_step();
+}
+
+RelaxationResult Driver::jump_to(double phi) {
+    sim_->deform(std::cbrt(sim_->packing_fraction() / phi));
+    const RelaxationResult r = relax(*sim_, config_.relaxation, resolved_.energy_scale);
+    const Observables& o = r.final;
+    check_health(o);
+    timeseries_ += fmt::format("{},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{},{:.17g}\n",
+                               sim_->step_count(),
+                               static_cast<double>(sim_->step_count()) * resolved_.time_step,
+                               static_cast<int>(cursor_.phase), o.packing_fraction, o.pressure,
+                               o.kinetic_energy, o.potential_energy, o.contacts,
+                               o.max_relative_overlap);
+    report_jump();
+    return r;
+}
+
+void Driver::report_jump() {
+    if (!report_) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double since = std::chrono::duration<double>(now - last_report_).count();
+    RunProgress p;
+    p.phase = phase_name(cursor_.phase);
+    p.phi = sim_->packing_fraction();
+    p.steps_per_second = static_cast<double>(sim_->step_count() - last_report_step_) / since;
+    p.states = states_.size() + pending_.size();
+    p.eta_seconds = -1.0;  // relaxation lengths are not known in advance
+    report_(p);
+    last_report_ = now;
+    last_report_step_ = sim_->step_count();
 }
 
 void Driver::after_step() {
@@ -371,17 +407,20 @@ void Driver::check_health(const Observables& o) const {
     }
 }
 
-void Driver::sample_state(std::uint64_t index) {
+void Driver::sample_state(std::uint64_t index, std::optional<RelaxationResult> relaxed) {
     while (pending_.size() >= static_cast<std::size_t>(workers_)) {
         states_.push_back(pending_.front().get());
         pending_.pop_front();
     }
-    auto job = [this, index, copy = *sim_]() mutable {
-        const RelaxationResult r = relax(copy, config_.relaxation, resolved_.energy_scale);
+    auto job = [this, index, relaxed, copy = *sim_]() mutable {
+        const RelaxationResult r =
+            relaxed ? *relaxed : relax(copy, config_.relaxation, resolved_.energy_scale);
         const Snapshot snap = copy.snapshot();
         StateAnalysisOptions options;
         options.large_diameter = 2.0 * config_.material.large_radius;
         options.stiffness = config_.material.stiffness;
+        options.network_energy_floor =
+            config_.relaxation.potential_floor * resolved_.energy_scale;
         const StateAnalysis a = analyze_state(snap, resolved_.model, options);
         StaticState s;
         s.index = index;
@@ -444,6 +483,7 @@ void Driver::write_checkpoint() {
     w.field(comparable(config_));
     checkpoint_fields(w, st, cursor_, timeseries_, states_);
     write_atomically(path("checkpoint.bin"), w.bytes());
+    last_checkpoint_step_ = sim_->step_count();
 }
 
 void Driver::load_checkpoint() {
@@ -466,6 +506,7 @@ void Driver::load_checkpoint() {
     session_wall_at_load_ = cursor_.wall_seconds;
     sim_.emplace(std::move(st), resolved_.model, params());
     last_report_step_ = sim_->step_count();
+    last_checkpoint_step_ = sim_->step_count();
 }
 
 std::vector<BranchState> Driver::branch() const {
@@ -516,7 +557,37 @@ RunOutcome Driver::execute() {
         outcome.wall_seconds = cursor_.wall_seconds;
         return outcome;
     }
+    const bool quasistatic = config_.protocol.kind == ProtocolKind::quasistatic;
+    const ProtocolConfig& pc = config_.protocol;
+    // Quasistatic jumps checkpoint between relaxations, once output.checkpoint_every steps
+    // have passed.
+    auto checkpoint_when_due = [&] {
+        if (sim_->step_count() - last_checkpoint_step_ >= config_.output.checkpoint_every) {
+            write_checkpoint();
+        }
+    };
     while (cursor_.phase != Phase::done) {
+        if (quasistatic && cursor_.phase == Phase::compress) {
+            while (pc.phi_max - sim_->packing_fraction() > 1e-9) {
+                jump_to(std::min(sim_->packing_fraction() + pc.delta_phi, pc.phi_max));
+                checkpoint_when_due();
+            }
+            cursor_.phase = Phase::relax_max;
+            write_checkpoint();
+            continue;
+        }
+        if (quasistatic && cursor_.phase == Phase::decompress) {
+            const double phi = pc.phi_max - static_cast<double>(cursor_.segment) * pc.delta_phi;
+            sample_state(cursor_.segment, jump_to(phi));
+            collect(/*wait_all=*/false);
+            if (!begin_segment(cursor_.segment + 1)) {
+                cursor_.phase = Phase::done;
+                write_checkpoint();
+            } else {
+                checkpoint_when_due();
+            }
+            continue;
+        }
         switch (cursor_.phase) {
             case Phase::compress:
                 while (cursor_.phase_steps < cursor_.phase_total) advance_schedule();
@@ -524,8 +595,7 @@ RunOutcome Driver::execute() {
                 write_checkpoint();
                 break;
             case Phase::relax_max:
-                relax(*sim_, config_.relaxation, resolved_.energy_scale);
-                sample_state(0);
+                sample_state(0, relax(*sim_, config_.relaxation, resolved_.energy_scale));
                 cursor_.phase = begin_segment(1) ? Phase::decompress : Phase::done;
                 write_checkpoint();
                 break;

@@ -12,6 +12,12 @@
 namespace jamdem {
 
 enum class Ramp { constant, cosine };
+/// dynamic: the branch is damped dynamics under a continuous strain rate (the paper's DEM).
+/// quasistatic: the box jumps by Δφ affinely and the state is relaxed after each jump (with
+/// relaxation.method = fire this is energy minimisation, O'Hern et al. 2003).
+enum class ProtocolKind { dynamic, quasistatic };
+/// damped: the model's own dashpots and drag; fire: FIRE 2.0 energy minimisation.
+enum class RelaxationMethod { damped, fire };
 
 struct SystemConfig {
     std::size_t particles = 6000;     // N, total; ignored when large_particles > 0
@@ -27,6 +33,7 @@ struct DynamicsConfig {
 };
 
 struct ProtocolConfig {
+    ProtocolKind kind = ProtocolKind::dynamic;
     double initial_phi = 0.3;          // φ_0 of the random start
     double initial_speed = 0.01;       // [m/s], velocity components uniform in ±this
     double phi_max = 0.85;             // end of compression
@@ -34,15 +41,21 @@ struct ProtocolConfig {
     Ramp ramp = Ramp::constant;        // constant true strain rate, or a cosine ramp
     double decompression_rate = 1e-4;  // |d ln V| per t_c,LL
     double phi_end = 0.55;             // end of decompression
-    double delta_phi = 0.002;          // spacing of static states on the decompression branch
+    double delta_phi = 0.002;          // spacing of static states (and quasistatic jumps)
 };
 
-/// When a state counts as static (relaxed at fixed volume): E_kin ≤ kinetic_ratio · E_pot, or
-/// E_kin per particle ≤ kinetic_floor · k_n d_L² for states without a network; checked every
-/// check_every steps, giving up after max_steps (recorded as not converged).
+/// When a state counts as static (relaxed at fixed volume). damped: E_kin ≤ kinetic_ratio ·
+/// E_pot, or E_kin per particle ≤ kinetic_floor · k_n d_L² for states without a network. fire:
+/// the RMS net force ≤ force_ratio × the mean contact force, or E_pot per particle ≤
+/// potential_floor · k_n d_L² (overlaps of ~1e-8 d_L: an unjammed state creeping apart), or
+/// no contact left. For both, a state below that energy has no force network (analysis). Checked every check_every steps, giving up after max_steps
+/// (recorded as not converged).
 struct RelaxationConfig {
+    RelaxationMethod method = RelaxationMethod::damped;
     double kinetic_ratio = 1e-6;
+    double force_ratio = 1e-4;
     double kinetic_floor = 1e-16;
+    double potential_floor = 1e-16;
     std::uint64_t max_steps = 200000;
     std::uint64_t check_every = 100;
 };
