@@ -50,3 +50,16 @@ endif()
 # The plotting script (python/plot_sweep.py) on synthetic sweeps, with Debian's matplotlib.
 add_test(NAME python.plot_sweep
   COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python)
+
+# jamdem and Debian's LAMMPS on the same state to round-off (scripts/setup.sh installs lammps).
+add_executable(twin_steps lammps/twin_steps.cpp)
+target_include_directories(twin_steps PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(twin_steps PRIVATE jamdem::core fmt::fmt)
+find_program(LAMMPS_EXECUTABLE lmp)
+if(LAMMPS_EXECUTABLE)
+  add_test(NAME lammps.twin_steps
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lammps/twin_test.sh $<TARGET_FILE:jamdem>
+            $<TARGET_FILE:twin_steps> ${LAMMPS_EXECUTABLE} ${PROJECT_SOURCE_DIR}/configs)
+else()
+  message(WARNING "lmp (Debian package lammps) not found: the LAMMPS twin test is not registered; scripts/setup.sh installs it")
+endif()

@@ -4,6 +4,8 @@
 
 #include "jamdem/core/error.hpp"
 #include "jamdem/io/lammps_data.hpp"
+#include "jamdem/io/text_file.hpp"
+#include "support/scenes.hpp"
 
 namespace jamdem {
 namespace {
@@ -46,6 +48,27 @@ TEST(LammpsData, TruncatedFileNamesFileAndLine) {
 
 TEST(LammpsData, MissingFileIsAnInputError) {
     EXPECT_THROW(read_lammps_data(kData + "/no_such_file.data"), InputError);
+}
+
+// What jamdem writes, read back: the same state to the last bit of position and velocity.
+TEST(LammpsData, WrittenStateReadsBackExactly) {
+    const Snapshot s = test::random_system(50, 0.3, 0.5, 0.4, 2);
+    Snapshot moving = s;
+    test::randomize_velocities(moving.particles, 0.1, 4);
+    const std::string path = testing::TempDir() + "jamdem_written.data";
+    write_atomically(path, lammps_data_text(moving, 7));
+    const Snapshot back = read_lammps_data(path);
+    ASSERT_EQ(back.particles.size(), moving.particles.size());
+    EXPECT_EQ(back.box.lengths(), moving.box.lengths());
+    for (std::size_t i = 0; i < back.particles.size(); ++i) {
+        EXPECT_EQ(back.particles.position[i], moving.particles.position[i]);
+        EXPECT_EQ(back.particles.velocity[i], moving.particles.velocity[i]);
+        EXPECT_EQ(back.particles.radius[i], moving.particles.radius[i]);
+        EXPECT_EQ(back.particles.species[i], moving.particles.species[i]);
+        EXPECT_EQ(back.particles.tag[i], moving.particles.tag[i]);
+        EXPECT_NEAR(back.particles.inv_mass[i], moving.particles.inv_mass[i],
+                    1e-14 * moving.particles.inv_mass[i]);
+    }
 }
 
 }  // namespace

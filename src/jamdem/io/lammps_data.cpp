@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <iterator>
 #include <sstream>
 #include <vector>
 
@@ -140,6 +142,31 @@ Snapshot read_lammps_data(const std::string& path) {
     if (!have_atoms) throw fail(line_no, "no Atoms section");
     for (auto& r : out.particles.position) r = out.box.wrap(r);
     return out;
+}
+
+std::string lammps_data_text(const Snapshot& s, std::uint64_t timestep) {
+    const Particles& p = s.particles;
+    int types = 2;
+    for (Species sp : p.species) types = std::max(types, static_cast<int>(sp) + 1);
+    const Vec3& len = s.box.lengths();
+    fmt::memory_buffer out;
+    const auto put = std::back_inserter(out);
+    fmt::format_to(put, "LAMMPS data file written by jamdem, step {}\n\n{} atoms\n{} atom types\n\n"
+        "0 {:.17g} xlo xhi\n0 {:.17g} ylo yhi\n0 {:.17g} zlo zhi\n\nAtoms # sphere\n\n",
+        timestep, p.size(), types, len.x, len.y, len.z);
+    const auto order = tag_order(p);
+    for (std::size_t i : order) {
+        const Vec3 r = s.box.wrap(p.position[i]);
+        const double density = 1.0 / (p.inv_mass[i] * Particles::sphere_volume(p.radius[i]));
+        fmt::format_to(put, "{} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} 0 0 0\n", p.tag[i] + 1,
+            p.species[i] + 1, 2.0 * p.radius[i], density, r.x, r.y, r.z);
+    }
+    fmt::format_to(put, "\nVelocities\n\n");
+    for (std::size_t i : order) {
+        const Vec3& v = p.velocity[i];
+        fmt::format_to(put, "{} {:.17g} {:.17g} {:.17g} 0 0 0\n", p.tag[i] + 1, v.x, v.y, v.z);
+    }
+    return fmt::to_string(out);
 }
 
 }  // namespace jamdem

@@ -9,18 +9,6 @@
 
 namespace jamdem {
 
-namespace {
-
-// Particles in tag order, so files of the same state compare equal whatever the internal order.
-std::vector<std::size_t> by_tag(const Particles& p) {
-    std::vector<std::size_t> order(p.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return p.tag[a] < p.tag[b]; });
-    return order;
-}
-
-}  // namespace
-
 std::string lammps_dump_text(const Snapshot& s, std::uint64_t timestep) {
     const Particles& p = s.particles;
     const Vec3& len = s.box.lengths();
@@ -29,7 +17,7 @@ std::string lammps_dump_text(const Snapshot& s, std::uint64_t timestep) {
                    "ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\nITEM: BOX BOUNDS pp pp pp\n"
                    "0 {:.17g}\n0 {:.17g}\n0 {:.17g}\nITEM: ATOMS id type x y z radius\n",
                    timestep, p.size(), len.x, len.y, len.z);
-    for (std::size_t i : by_tag(p)) {
+    for (std::size_t i : tag_order(p)) {
         const Vec3 r = s.box.wrap(p.position[i]);
         fmt::format_to(std::back_inserter(out), "{} {} {:.17g} {:.17g} {:.17g} {:.17g}\n",
                        p.tag[i] + 1, p.species[i] + 1, r.x, r.y, r.z, p.radius[i]);
@@ -39,7 +27,7 @@ std::string lammps_dump_text(const Snapshot& s, std::uint64_t timestep) {
 
 std::string vtk_text(const Snapshot& s) {
     const Particles& p = s.particles;
-    const auto order = by_tag(p);
+    const auto order = tag_order(p);
     fmt::memory_buffer out;
     fmt::format_to(std::back_inserter(out),
                    "# vtk DataFile Version 3.0\njamdem snapshot\nASCII\nDATASET POLYDATA\n"

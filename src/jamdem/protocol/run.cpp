@@ -17,6 +17,7 @@
 #include "jamdem/io/analysis_report.hpp"
 #include "jamdem/io/binary.hpp"
 #include "jamdem/io/config.hpp"
+#include "jamdem/io/lammps_data.hpp"
 #include "jamdem/io/snapshot_writer.hpp"
 #include "jamdem/io/text_file.hpp"
 #include "jamdem/protocol/relaxation.hpp"
@@ -233,6 +234,7 @@ void Driver::start_fresh() {
                                         config_.system.size_ratio, config_.material);
     Snapshot start = random_packing(kinds, config_.protocol.initial_phi,
                                     config_.protocol.initial_speed, config_.system.seed);
+    write_atomically(path("start.data"), lammps_data_text(start, 0));
     sim_.emplace(std::move(start.particles), start.box, resolved_.model, params());
     timeseries_ = timeseries_header();
     begin_compression();
@@ -450,6 +452,7 @@ void Driver::sample_state(std::uint64_t index, std::optional<RelaxationResult> r
             const std::string stem = path(fmt::format("snapshots/state_{:04d}", index));
             write_atomically(stem + ".dump", lammps_dump_text(snap, copy.step_count()));
             write_atomically(stem + ".vtk", vtk_text(snap));
+            write_atomically(stem + ".data", lammps_data_text(snap, copy.step_count()));
         }
         return s;
     };

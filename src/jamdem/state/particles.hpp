@@ -3,7 +3,9 @@
 /// the data model: the pair loop, the integrator and the analysis are functions over them.
 /// Invariant: all arrays have the same size. Positions are wrapped into the box except inside a
 /// running Simulation between neighbor-list rebuilds (see dynamics/simulation.hpp).
+#include <algorithm>
 #include <cstdint>
+#include <numeric>
 #include <numbers>
 #include <vector>
 
@@ -50,6 +52,14 @@ inline double largest_radius(const Particles& p) {
     double m = 0.0;
     for (double r : p.radius) m = r > m ? r : m;
     return m;
+}
+
+/// Indices in tag order, so that files of a state compare equal whatever the internal order.
+inline std::vector<std::size_t> tag_order(const Particles& p) {
+    std::vector<std::size_t> order(p.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return p.tag[a] < p.tag[b]; });
+    return order;
 }
 
 }  // namespace jamdem
