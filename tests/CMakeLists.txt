@@ -63,3 +63,16 @@ if(LAMMPS_EXECUTABLE)
 else()
   message(WARNING "lmp (Debian package lammps) not found: the LAMMPS twin test is not registered; scripts/setup.sh installs it")
 endif()
+
+# Same start, two engines, a whole branch (minutes; label slow: ctest --preset release -L slow).
+if(LAMMPS_EXECUTABLE)
+  foreach(case "mono;--size-ratio;1;--x-small;0" "bidisperse;--size-ratio;0.5;--x-small;0.5")
+    list(GET case 0 name)
+    list(SUBLIST case 1 -1 args)
+    add_test(NAME validation.lammps_branch_${name}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/lammps_branch.py
+              $<TARGET_FILE:jamdem> ${CMAKE_BINARY_DIR}/validation/${name} ${args}
+              --lmp ${LAMMPS_EXECUTABLE})
+    set_tests_properties(validation.lammps_branch_${name} PROPERTIES LABELS slow TIMEOUT 1800)
+  endforeach()
+endif()
