@@ -169,7 +169,6 @@ def main():
                   ms=4, label="LAMMPS")
         axis.set_xlabel("φ")
         axis.set_ylabel(label)
-    ax[0].set_yscale("log")
     ax[0].legend()
     s = summary["system"]
     fig.suptitle(f"same start, two engines: δ = {s['size_ratio']}, X_S = {s['x_small']:.3f}, "
