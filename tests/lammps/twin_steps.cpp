@@ -6,6 +6,7 @@
 // "id x y z fx fy fz" of the last step (the forces the last half-kick used), sorted by id.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <exception>
 
@@ -28,12 +29,9 @@ int main(int argc, char** argv) {
         s = read_lammps_data(argv[2]);  // exactly what LAMMPS reads
 
         const Material material;
-        std::vector<double> species_mass;
-        for (std::size_t i = 0; i < s.particles.size(); ++i) {
-            const auto sp = static_cast<std::size_t>(s.particles.species[i]);
-            if (species_mass.size() <= sp) species_mass.resize(sp + 1, 0.0);
-            species_mass[sp] = 1.0 / s.particles.inv_mass[i];
-        }
+        int species = 0;
+        for (Species sp : s.particles.species) species = std::max(species, static_cast<int>(sp) + 1);
+        const std::vector<double> species_mass = species_min_mass(s.particles, species);
         const ContactModel model = make_contact_model(material, species_mass);
         const double dt = default_time_step(pair_regimes(model, species_mass, material.drag));
         double smallest = s.particles.radius[0];

@@ -99,16 +99,18 @@ TEST(Fire, DenseBidispersePackingEndsBalancedAndDeterministic) {
     double force_sum = 0.0;
     std::size_t contacts = 0;
     const PairList pairs = brute_force_pairs(s.particles, s.box, 0.0);
-    for (Index i = 0; i + 1 < pairs.offsets.size(); ++i) for (Index k = pairs.offsets[i]; k < pairs.offsets[i + 1]; ++k) {
-        const Index j = pairs.neighbors[k];
-        const Vec3 d = s.box.minimum_image(s.particles.position[i] - s.particles.position[j]);
-        const double overlap = s.particles.radius[i] + s.particles.radius[j] - norm(d);
-        if (overlap <= 0.0) continue;
-        const Vec3 f = d * (kStiffness * overlap / norm(d));
-        net[i] += f;
-        net[j] -= f;
-        force_sum += kStiffness * overlap;
-        ++contacts;
+    for (Index i = 0; i + 1 < pairs.offsets.size(); ++i) {
+        for (Index k = pairs.offsets[i]; k < pairs.offsets[i + 1]; ++k) {
+            const Index j = pairs.neighbors[k];
+            const Vec3 d = s.box.minimum_image(s.particles.position[i] - s.particles.position[j]);
+            const double overlap = s.particles.radius[i] + s.particles.radius[j] - norm(d);
+            if (overlap <= 0.0) continue;
+            const Vec3 f = d * (kStiffness * overlap / norm(d));
+            net[i] += f;
+            net[j] -= f;
+            force_sum += kStiffness * overlap;
+            ++contacts;
+        }
     }
     EXPECT_EQ(contacts, o.contacts);
     double net2 = 0.0;

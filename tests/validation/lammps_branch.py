@@ -93,7 +93,7 @@ def main():
     # The schedule, step for step as jamdem's Driver computes it (protocol/run.cpp).
     with open(os.path.join(jam, "start.data")) as f:
         lines = f.read().splitlines()
-    side = float(lines[6].split()[1])
+    side = float(next(w for w in lines if w.endswith("xlo xhi")).split()[1])
     atoms = lines[lines.index("Atoms # sphere") + 2:lines.index("Velocities") - 1]
     solid = sum(math.pi / 6 * float(w.split()[2]) ** 3 for w in atoms)
     phi0 = solid / side ** 3

@@ -22,8 +22,9 @@ StateAnalysis analyze_state(const Snapshot& snapshot, const ContactModel& model,
                                                 candidates, p);
     const bool no_network = totals.potential_energy <=
                             static_cast<double>(p.size()) * options.network_energy_floor;
-    ForceNetwork force_network = remove_rattlers(contacts, options.min_contacts);
-    if (no_network) force_network = {std::vector<std::uint8_t>(p.size(), 0), {}, 0, 0};
+    const ForceNetwork force_network =
+        no_network ? ForceNetwork{std::vector<std::uint8_t>(p.size(), 0), {}, 0, 0}
+                   : remove_rattlers(contacts, options.min_contacts);
     out.rattlers = p.size() - force_network.size;
     out.z_network = force_network.size == 0
                         ? 0.0

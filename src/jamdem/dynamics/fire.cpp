@@ -68,14 +68,14 @@ MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
             for (const Vec3& f : particles_.force) net2 += norm2(f);
             // Relative to the contact forces, so that it holds as well just above φ_J, where
             // they are tiny, as deep in the jammed phase. An unjammed state ends without
-            // contacts, or creeping towards that with a vanishing energy.
+            // contacts (E_pot = 0), or creeping towards that with a vanishing energy.
             const bool unjammed =
                 t.potential_energy <= static_cast<double>(n) * settings.energy_floor;
             const bool balanced =
                 t.contacts > 0 && std::sqrt(net2 / static_cast<double>(n)) <=
                                       settings.force_ratio * t.force_sum /
                                           static_cast<double>(t.contacts);
-            result.converged = t.contacts == 0 || unjammed || balanced;
+            result.converged = unjammed || balanced;
             if (result.converged || result.steps >= settings.max_steps) break;
         }
         double power = 0.0;

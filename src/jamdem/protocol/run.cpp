@@ -170,7 +170,9 @@ private:
     /// Relaxes a copy of the branch (unless `relaxed` says the branch is already relaxed) and
     /// analyses it on a worker thread.
     void sample_state(std::uint64_t index, std::optional<RelaxationResult> relaxed = {});
-    void report_jump();
+    void append_timeseries(const Observables& o);
+    /// The progress line; eta_seconds < 0 when unknown.
+    void report_progress(double eta_seconds);
     void collect(bool wait_all);
     void after_step();
     void check_health(const Observables& o) const;
@@ -288,18 +290,21 @@ RelaxationResult Driver::jump_to(double phi) {
     const RelaxationResult r = relax(*sim_, config_.relaxation, resolved_.energy_scale);
     const Observables& o = r.final;
     check_health(o);
-    timeseries_ += fmt::format("{},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{},{:.17g}\n",
-                               sim_->step_count(),
-                               static_cast<double>(sim_->step_count()) * resolved_.time_step,
-                               static_cast<int>(cursor_.phase), o.packing_fraction, o.pressure,
-                               o.kinetic_energy, o.potential_energy, o.contacts,
-                               o.max_relative_overlap);
-    report_jump();
+    append_timeseries(o);
+    if (report_) report_progress(-1.0);  // relaxation lengths are not known in advance
     return r;
 }
 
-void Driver::report_jump() {
-    if (!report_) return;
+void Driver::append_timeseries(const Observables& o) {
+    const std::uint64_t step = sim_->step_count();
+    timeseries_ += fmt::format("{},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{},{:.17g}\n", step,
+                               static_cast<double>(step) * resolved_.time_step,
+                               static_cast<int>(cursor_.phase), o.packing_fraction, o.pressure,
+                               o.kinetic_energy, o.potential_energy, o.contacts,
+                               o.max_relative_overlap);
+}
+
+void Driver::report_progress(double eta_seconds) {
     const auto now = std::chrono::steady_clock::now();
     const double since = std::chrono::duration<double>(now - last_report_).count();
     RunProgress p;
@@ -307,7 +312,7 @@ void Driver::report_jump() {
     p.phi = sim_->packing_fraction();
     p.steps_per_second = static_cast<double>(sim_->step_count() - last_report_step_) / since;
     p.states = states_.size() + pending_.size();
-    p.eta_seconds = -1.0;  // relaxation lengths are not known in advance
+    p.eta_seconds = eta_seconds;
     report_(p);
     last_report_ = now;
     last_report_step_ = sim_->step_count();
@@ -320,26 +325,14 @@ void Driver::after_step() {
     if (series || health) {
         const Observables o = sim_->observe();
         check_health(o);
-        if (series) {
-            timeseries_ += fmt::format("{},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{},{:.17g}\n",
-                                       step, static_cast<double>(step) * resolved_.time_step,
-                                       static_cast<int>(cursor_.phase), o.packing_fraction,
-                                       o.pressure, o.kinetic_energy, o.potential_energy,
-                                       o.contacts, o.max_relative_overlap);
-        }
+        if (series) append_timeseries(o);
     }
     if (step % config_.output.checkpoint_every == 0) write_checkpoint();
     if (report_ && step % 500 == 0) {
-        const auto now = std::chrono::steady_clock::now();
-        const double since = std::chrono::duration<double>(now - last_report_).count();
+        const double since =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - last_report_).count();
         if (since >= 0.5) {
-            RunProgress p;
-            p.phase = phase_name(cursor_.phase);
-            p.phi = sim_->packing_fraction();
-            p.steps_per_second = static_cast<double>(step - last_report_step_) / since;
-            p.states = states_.size() + pending_.size();
             const ProtocolConfig& pc = config_.protocol;
-            const double phi = p.phi;
             double remaining_time = 0.0;  // simulated, of compression and decompression
             if (cursor_.phase == Phase::compress) {
                 remaining_time += static_cast<double>(cursor_.phase_total - cursor_.phase_steps) *
@@ -347,13 +340,11 @@ void Driver::after_step() {
                 remaining_time += std::log(pc.phi_max / pc.phi_end) *
                                   resolved_.reference_contact_time / pc.decompression_rate;
             } else {
-                remaining_time += std::log(phi / pc.phi_end) * resolved_.reference_contact_time /
-                                  pc.decompression_rate;
+                remaining_time += std::log(sim_->packing_fraction() / pc.phi_end) *
+                                  resolved_.reference_contact_time / pc.decompression_rate;
             }
-            p.eta_seconds = remaining_time / resolved_.time_step / p.steps_per_second;
-            report_(p);
-            last_report_ = now;
-            last_report_step_ = step;
+            const double steps_per_second = static_cast<double>(step - last_report_step_) / since;
+            report_progress(remaining_time / resolved_.time_step / steps_per_second);
         }
     }
 }
@@ -563,37 +554,23 @@ RunOutcome Driver::execute() {
     const bool quasistatic = config_.protocol.kind == ProtocolKind::quasistatic;
     const ProtocolConfig& pc = config_.protocol;
     // Quasistatic jumps checkpoint between relaxations, once output.checkpoint_every steps
-    // have passed.
+    // have passed (dynamic schedules do so in after_step).
     auto checkpoint_when_due = [&] {
         if (sim_->step_count() - last_checkpoint_step_ >= config_.output.checkpoint_every) {
             write_checkpoint();
         }
     };
     while (cursor_.phase != Phase::done) {
-        if (quasistatic && cursor_.phase == Phase::compress) {
-            while (pc.phi_max - sim_->packing_fraction() > 1e-9) {
-                jump_to(std::min(sim_->packing_fraction() + pc.delta_phi, pc.phi_max));
-                checkpoint_when_due();
-            }
-            cursor_.phase = Phase::relax_max;
-            write_checkpoint();
-            continue;
-        }
-        if (quasistatic && cursor_.phase == Phase::decompress) {
-            const double phi = pc.phi_max - static_cast<double>(cursor_.segment) * pc.delta_phi;
-            sample_state(cursor_.segment, jump_to(phi));
-            collect(/*wait_all=*/false);
-            if (!begin_segment(cursor_.segment + 1)) {
-                cursor_.phase = Phase::done;
-                write_checkpoint();
-            } else {
-                checkpoint_when_due();
-            }
-            continue;
-        }
         switch (cursor_.phase) {
             case Phase::compress:
-                while (cursor_.phase_steps < cursor_.phase_total) advance_schedule();
+                if (quasistatic) {
+                    while (pc.phi_max - sim_->packing_fraction() > 1e-9) {
+                        jump_to(std::min(sim_->packing_fraction() + pc.delta_phi, pc.phi_max));
+                        checkpoint_when_due();
+                    }
+                } else {
+                    while (cursor_.phase_steps < cursor_.phase_total) advance_schedule();
+                }
                 cursor_.phase = Phase::relax_max;
                 write_checkpoint();
                 break;
@@ -603,12 +580,20 @@ RunOutcome Driver::execute() {
                 write_checkpoint();
                 break;
             case Phase::decompress:
-                while (cursor_.phase_steps < cursor_.phase_total) advance_schedule();
-                sample_state(cursor_.segment);
+                if (quasistatic) {
+                    sample_state(cursor_.segment,
+                                 jump_to(pc.phi_max -
+                                         static_cast<double>(cursor_.segment) * pc.delta_phi));
+                } else {
+                    while (cursor_.phase_steps < cursor_.phase_total) advance_schedule();
+                    sample_state(cursor_.segment);
+                }
                 collect(/*wait_all=*/false);
                 if (!begin_segment(cursor_.segment + 1)) {
                     cursor_.phase = Phase::done;
                     write_checkpoint();
+                } else if (quasistatic) {
+                    checkpoint_when_due();
                 }
                 break;
             case Phase::done:

@@ -48,8 +48,8 @@ struct ProtocolConfig {
 /// E_pot, or E_kin per particle ≤ kinetic_floor · k_n d_L² for states without a network. fire:
 /// the RMS net force ≤ force_ratio × the mean contact force, or E_pot per particle ≤
 /// potential_floor · k_n d_L² (overlaps of ~1e-8 d_L: an unjammed state creeping apart), or
-/// no contact left. For both, a state below that energy has no force network (analysis). Checked every check_every steps, giving up after max_steps
-/// (recorded as not converged).
+/// no contact left. For both, a state below that energy has no force network (analysis).
+/// Checked every check_every steps, giving up after max_steps (recorded as not converged).
 struct RelaxationConfig {
     RelaxationMethod method = RelaxationMethod::damped;
     double kinetic_ratio = 1e-6;
