@@ -2,7 +2,11 @@
 // cases of ../shared/peers/lammps/README.md: the very same relaxed φ = 0.70 packings that LAMMPS
 // runs, with the paper's parameters, the same dt and the same skin (0.5 d_S). Reported as
 // particle-steps per second (items_per_second). `hash` fingerprints the positions after 200
-// untimed steps, so a "faster" change that alters results shows up beside its timing.
+// untimed steps, so a "faster" change that alters results shows up beside its timing (and the
+// same hash at every thread count shows that threads do not change a bit).
+// Scaling families: threads and N (the peer packings tiled k × k × k, up to 384 000 particles),
+// and δ at fixed N = 6000, X_S = 0.3 (dense packings at φ = 0.80, above every φ_J, made here by
+// quasistatic jumps with a short FIRE minimisation after each).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -12,6 +16,7 @@
 #include "jamdem/dynamics/simulation.hpp"
 #include "jamdem/io/lammps_data.hpp"
 #include "jamdem/protocol/bidisperse.hpp"
+#include "jamdem/state/initial_packing.hpp"
 
 namespace jamdem {
 namespace {
@@ -32,18 +37,63 @@ double position_hash(const Particles& p, const PeriodicBox& box) {
     return static_cast<double>(h >> 12);
 }
 
-Simulation peer_case(char name, double size_ratio) {
-    Snapshot s = read_lammps_data(peer_data_dir() + "/lammps_" + name + ".data.gz");
+// The paper's model, dt and skin (0.5 d_S) for a packing of one or two species.
+Simulation paper_simulation(Snapshot s, double size_ratio, int threads) {
     const Material material;
     const auto masses = species_min_mass(s.particles, size_ratio < 1.0 ? 2 : 1);
     const ContactModel model = make_contact_model(material, masses);
     const double dt = default_time_step(pair_regimes(model, masses, material.drag));
     const double skin = 0.5 * 2.0 * material.large_radius * size_ratio;
-    return Simulation(std::move(s.particles), s.box, model, {dt, material.drag, skin});
+    return Simulation(std::move(s.particles), s.box, model, {dt, material.drag, skin, threads});
 }
 
-void peer_benchmark(benchmark::State& state, char name, double size_ratio, double strain_rate) {
-    Simulation sim = peer_case(name, size_ratio);
+// k × k × k periodic copies of a packing: a packing of k³ N particles with the same structure.
+Snapshot tiled(const Snapshot& s, int k) {
+    if (k == 1) return s;
+    const Vec3 len = s.box.lengths();
+    Snapshot out{{}, PeriodicBox(len * static_cast<double>(k))};
+    for (int x = 0; x < k; ++x) {
+        for (int y = 0; y < k; ++y) {
+            for (int z = 0; z < k; ++z) {
+                const Vec3 offset{x * len.x, y * len.y, z * len.z};
+                for (std::size_t i = 0; i < s.particles.size(); ++i) {
+                    const double density = 1.0 / (s.particles.inv_mass[i] *
+                                                  Particles::sphere_volume(s.particles.radius[i]));
+                    out.particles.add(s.box.wrap(s.particles.position[i]) + offset,
+                                      s.particles.radius[i], density, s.particles.species[i]);
+                }
+            }
+        }
+    }
+    return out;
+}
+
+Simulation peer_case(char name, double size_ratio, int threads = 1, int tiles = 1) {
+    const Snapshot s = read_lammps_data(peer_data_dir() + "/lammps_" + name + ".data.gz");
+    return paper_simulation(tiled(s, tiles), size_ratio, threads);
+}
+
+// N = 6000 spheres at δ, X_S = 0.3 (δ = 1: one species) at φ = 0.80: ten affine jumps from a
+// random start, each followed by at most 2000 FIRE steps, the last by up to 50 000 (a static
+// packing: the timed steps rebuild the list about as rarely as on the peer packings).
+Simulation delta_case(double size_ratio, int threads) {
+    const Material material;
+    const double x_small = size_ratio < 1.0 ? 0.3 : 0.0;
+    const BidisperseCounts c = bidisperse_counts(6000, size_ratio, x_small);
+    Snapshot start = random_packing(bidisperse_kinds(c.large, c.small, size_ratio, material), 0.3,
+                                    0.0, 7);
+    Simulation sim = paper_simulation(std::move(start), size_ratio, threads);
+    MinimizeSettings settings;
+    settings.max_steps = 2000;
+    for (int jump = 1; jump <= 10; ++jump) {
+        sim.deform(std::cbrt(sim.packing_fraction() / (0.3 + 0.05 * jump)));
+        if (jump == 10) settings.max_steps = 50000;
+        sim.minimize(settings);
+    }
+    return sim;
+}
+
+void measure_steps(benchmark::State& state, Simulation& sim, double strain_rate) {
     sim.run(200);
     state.counters["hash"] = position_hash(sim.particles(), sim.box());
     const std::size_t rebuilds = sim.neighbors().rebuild_count();
@@ -54,6 +104,25 @@ void peer_benchmark(benchmark::State& state, char name, double size_ratio, doubl
     const auto n = static_cast<double>(sim.particles().size());
     state.counters["pairs/N"] = static_cast<double>(sim.neighbors().pairs().pair_count()) / n;
     state.counters["contacts/N"] = static_cast<double>(sim.observe().contacts) / n;
+}
+
+void peer_benchmark(benchmark::State& state, char name, double size_ratio, double strain_rate) {
+    Simulation sim = peer_case(name, size_ratio);
+    measure_steps(state, sim, strain_rate);
+}
+
+// Arguments: threads, tiles per axis.
+void peer_scaling(benchmark::State& state, char name, double size_ratio) {
+    Simulation sim = peer_case(name, size_ratio, static_cast<int>(state.range(0)),
+                               static_cast<int>(state.range(1)));
+    measure_steps(state, sim, 0.0);
+}
+
+// Argument: δ in thousandths.
+void delta_scaling(benchmark::State& state) {
+    const double size_ratio = static_cast<double>(state.range(0)) / 1000.0;
+    Simulation sim = delta_case(size_ratio, 1);
+    measure_steps(state, sim, 0.0);
 }
 
 }  // namespace
@@ -67,5 +136,19 @@ BENCHMARK_CAPTURE(peer_benchmark, a, 'a', 0.15, 0.0)->MinTime(3.0)->Unit(benchma
 BENCHMARK_CAPTURE(peer_benchmark, b, 'b', 0.5, 0.0)->MinTime(3.0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(peer_benchmark, c, 'c', 1.0, 0.0)->MinTime(3.0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(peer_benchmark, a_deform, 'a', 0.15, -10.0)->MinTime(3.0)->Unit(benchmark::kMillisecond);
+
+using jamdem::peer_scaling;
+using jamdem::delta_scaling;
+
+// Threads × N on the peer packings (c) δ = 1 and (a) δ = 0.15, tiled k³ times.
+BENCHMARK_CAPTURE(peer_scaling, c, 'c', 1.0)
+    ->ArgsProduct({{1, 2}, {1, 2, 3, 4}})->ArgNames({"threads", "tiles"})
+    ->MinTime(2.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(peer_scaling, a, 'a', 0.15)
+    ->ArgsProduct({{1, 2}, {1, 2, 3}})->ArgNames({"threads", "tiles"})
+    ->MinTime(2.0)->Unit(benchmark::kMillisecond);
+// Per-particle cost against δ at N = 6000, X_S = 0.3, one thread.
+BENCHMARK(delta_scaling)->Arg(1000)->Arg(500)->Arg(300)->Arg(200)->Arg(150)->Arg(100)
+    ->ArgName("delta_milli")->MinTime(2.0)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -31,6 +31,6 @@ target_include_directories(jamdem_core PUBLIC
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(jamdem_core PUBLIC fmt::fmt PRIVATE ZLIB::ZLIB tomlplusplus::tomlplusplus
   nlohmann_json::nlohmann_json Threads::Threads)
-target_link_libraries(jamdem_core PUBLIC jamdem_flags)
+target_link_libraries(jamdem_core PUBLIC jamdem_flags OpenMP::OpenMP_CXX)
 # io/analysis_report.hpp returns nlohmann::json, so its users need the headers too.
 target_link_libraries(jamdem_core PUBLIC nlohmann_json::nlohmann_json)

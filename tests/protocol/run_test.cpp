@@ -1,6 +1,7 @@
 // The protocol end to end on small systems: jamming of a monodisperse packing, config round trip.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "jamdem/io/config.hpp"
@@ -93,7 +94,9 @@ TEST(Run, EnergyMinimisationJamsIsostatically) {
             EXPECT_GE(s.z_network, 6.0 - 6.0 / network - 1e-12) << "φ = " << s.phi;
         }
     }
-    EXPECT_LT(b.z_network, 6.3);  // the loosest jammed state is nearly isostatic
+    // The loosest jammed state lies within Δφ = 0.002 of φ_J, where Z* − 6 ≈ 8.4 √(φ − φ_J)
+    // (O'Hern et al. 2003, 3D): nearly isostatic.
+    EXPECT_LT(b.z_network, 6.0 + 8.4 * std::sqrt(0.002));
     fs::remove_all(dir);
 }
 

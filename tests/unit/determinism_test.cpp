@@ -1,25 +1,33 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "jamdem/contact/regime.hpp"
 #include "jamdem/dynamics/simulation.hpp"
+#include "jamdem/neighbor/spatial_order.hpp"
 #include "jamdem/protocol/bidisperse.hpp"
 
 namespace jamdem {
 namespace {
 
-std::vector<Vec3> compressed_positions(std::uint64_t seed) {
+Simulation compressed(std::uint64_t seed, int threads, std::size_t particles = 800,
+                      std::uint64_t steps = 3000, double strain_rate = -2000.0) {
     const Material material;
-    const BidisperseCounts c = bidisperse_counts(800, 0.3, 0.3);
+    const BidisperseCounts c = bidisperse_counts(particles, 0.3, 0.3);
     Snapshot s = random_packing(bidisperse_kinds(c.large, c.small, 0.3, material), 0.35, 0.01, seed);
     const auto masses = species_min_mass(s.particles, 2);
     const ContactModel model = make_contact_model(material, masses);
     const double dt = default_time_step(pair_regimes(model, masses, material.drag));
-    Simulation sim(std::move(s.particles), s.box, model, {dt, material.drag, 0.3 * 0.3e-3});
-    sim.run(3000, -2000.0);
-    return sim.particles().position;
+    Simulation sim(std::move(s.particles), s.box, model,
+                   {dt, material.drag, 0.3 * 0.3e-3, threads});
+    sim.run(steps, strain_rate);
+    return sim;
+}
+
+std::vector<Vec3> compressed_positions(std::uint64_t seed) {
+    return compressed(seed, 1).particles().position;
 }
 
 bool bit_identical(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
@@ -30,6 +38,53 @@ TEST(Determinism, SameSeedGivesBitIdenticalTrajectory) {
     const auto first = compressed_positions(5);
     EXPECT_TRUE(bit_identical(first, compressed_positions(5)));
     EXPECT_FALSE(bit_identical(first, compressed_positions(6)));
+}
+
+// Threads split the force loop by slabs (ForceSchedule); the sum order, and so every bit of the
+// trajectory, must not depend on how many there are. Large enough for many slabs per class.
+TEST(Determinism, ThreadCountDoesNotChangeABit) {
+    const Simulation one = compressed(9, 1, 6000, 600, -200.0);
+    ASSERT_GT(one.observe().contacts, 100u);
+    for (int threads : {2, 3}) {
+        const Simulation many = compressed(9, threads, 6000, 600, -200.0);
+        EXPECT_TRUE(bit_identical(one.particles().position, many.particles().position))
+            << threads << " threads";
+        EXPECT_TRUE(bit_identical(one.particles().velocity, many.particles().velocity))
+            << threads << " threads";
+    }
+}
+
+// Slabs 2m + 1 apart must never share a listed pair, or threads would race on a force.
+TEST(Determinism, ListedPairsStayWithinTheirSlabReach) {
+    Simulation sim = compressed(9, 1, 6000, 600, -200.0);
+    const Particles& p = sim.particles();
+    double smallest = p.radius[0];
+    for (double r : p.radius) smallest = std::min(smallest, r);
+    const double skin = sim.params().skin;
+    // The order the simulation itself is in after a rebuild: sorting again changes nothing.
+    sim.rebuild_neighbors();
+    const SpatialOrder sorted = spatial_order(sim.particles(), sim.box(), 2.0 * smallest + skin,
+                                              2.0 * largest_radius(sim.particles()) + skin);
+    for (Index i = 0; i < sorted.order.size(); ++i) ASSERT_EQ(sorted.order[i], i);
+    const std::vector<Index>& starts = sorted.slab_starts;
+    const auto slabs = static_cast<long>(starts.size()) - 1;
+    const int reach = (sorted.slab_classes - 1) / 2;  // m
+    ASSERT_GE(slabs, 2 * sorted.slab_classes);
+    ASSERT_EQ(slabs % sorted.slab_classes, 0);
+    auto slab_of = [&](Index i) {
+        return static_cast<long>(std::upper_bound(starts.begin(), starts.end(), i) - starts.begin()) - 1;
+    };
+    const PairList& list = sim.neighbors().pairs();
+    std::size_t farthest = 0;
+    for (Index i = 0; i + 1 < list.offsets.size(); ++i) {
+        for (Index k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+            const long d = ((slab_of(list.neighbors[k]) - slab_of(i)) % slabs + slabs) % slabs;
+            const long apart = std::min(d, slabs - d);
+            EXPECT_LE(apart, reach) << "pair " << i << ", " << list.neighbors[k];
+            farthest += apart == reach;
+        }
+    }
+    EXPECT_GT(farthest, 0u);  // the slabs are as thin as the rule allows
 }
 
 }  // namespace

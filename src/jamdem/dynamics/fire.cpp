@@ -53,7 +53,7 @@ MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
     std::uint64_t positive = 0;
 
     auto elastic_forces = [&] {
-        compute_forces(elastic, box_, 0.0, 0.0, neighbors_.pairs(), particles_);
+        compute_forces(elastic, box_, 0.0, 0.0, neighbors_.pairs(), particles_, schedule_);
     };
     for (auto& v : particles_.velocity) v = {};
     strain_rate_ = 0.0;

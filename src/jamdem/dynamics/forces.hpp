@@ -30,10 +30,22 @@ struct ForceTotals {
 /// changes its trajectory.
 enum class PairMode { forces, measure };
 
+/// How Mode::forces may split the work over threads without changing a bit. Particles are
+/// grouped into slabs of consecutive indices (neighbor/spatial_order.hpp) whose listed pairs
+/// reach at most m slabs away. Slabs s, s + 2m + 1, … then write disjoint forces: the loop
+/// takes the 2m + 1 classes one after the other and the slabs of a class in parallel. Every
+/// force is summed in the same order — class by class, slab by slab, particle by particle —
+/// whatever the number of threads, so results are bit-identical.
+struct ForceSchedule {
+    std::vector<Index> slab_starts;  // K + 1 entries, K a multiple of classes; empty: one slab
+    int classes = 1;                 // 2m + 1
+    int threads = 1;
+};
+
 template <PairMode kMode, class Law>
 ForceTotals pair_loop(const Law& law, const ContactTable& table, const PeriodicBox& box,
                       double strain_rate, double drag, const PairList& list, const Particles& p,
-                      std::vector<Vec3>* forces) {
+                      std::vector<Vec3>* forces, const ForceSchedule& schedule = {}) {
     constexpr bool kMeasure = kMode == PairMode::measure;
     const auto n = static_cast<Index>(p.size());
     // Raw pointers and local sums keep the hot loop in registers (no aliasing through vectors).
@@ -50,7 +62,7 @@ ForceTotals pair_loop(const Law& law, const ContactTable& table, const PeriodicB
     if constexpr (!kMeasure) {
         for (Index i = 0; i < n; ++i) force[i] = {};
     }
-    for (Index i = 0; i < n; ++i) {
+    auto particle = [&](Index i) {
         const Vec3 ri = position[i];
         const Vec3 vi = velocity[i];
         const double radius_i = radius[i];
@@ -82,17 +94,34 @@ ForceTotals pair_loop(const Law& law, const ContactTable& table, const PeriodicB
             }
         }
         if constexpr (!kMeasure) force[i] += fi - drag * vi;
+    };
+    const std::size_t slabs = schedule.slab_starts.empty() ? 0 : schedule.slab_starts.size() - 1;
+    if (kMeasure || slabs == 0) {
+        for (Index i = 0; i < n; ++i) particle(i);
+        return totals;
+    }
+    const auto classes = static_cast<long>(schedule.classes);
+    const auto count = static_cast<long>(slabs);
+    const Index* const starts = schedule.slab_starts.data();
+    // One team for all classes; each class ends at the barrier of its work-sharing loop.
+#pragma omp parallel num_threads(schedule.threads) if (schedule.threads > 1)
+    for (long c = 0; c < classes; ++c) {
+#pragma omp for schedule(dynamic, 1)
+        for (long s = c; s < count; s += classes) {
+            for (Index i = starts[s]; i < starts[s + 1]; ++i) particle(i);
+        }
     }
     return totals;
 }
 
 /// Forces for the integrator: F_i = Σ_j contact forces − γ_b v_i.
 inline void compute_forces(const ContactModel& model, const PeriodicBox& box, double strain_rate,
-                           double drag, const PairList& list, Particles& p) {
+                           double drag, const PairList& list, Particles& p,
+                           const ForceSchedule& schedule = {}) {
     std::visit(
         [&](const auto& law) {
             pair_loop<PairMode::forces>(law, model.table, box, strain_rate, drag, list, p,
-                                        &p.force);
+                                        &p.force, schedule);
         },
         model.law);
 }

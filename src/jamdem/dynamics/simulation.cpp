@@ -14,6 +14,7 @@ Simulation::Simulation(Particles particles, PeriodicBox box, ContactModel model,
       model_(std::move(model)),
       params_(params),
       neighbors_(params.skin),
+      schedule_{{}, 1, params.threads},
       solid_volume_(solid_volume(particles_)) {
     rebuild_neighbors();
     evaluate_forces(0.0);
@@ -25,6 +26,7 @@ Simulation::Simulation(SimulationState state, ContactModel model, SimulationPara
       model_(std::move(model)),
       params_(params),
       neighbors_(params.skin),
+      schedule_{{}, 1, params.threads},
       solid_volume_(solid_volume(particles_)),
       step_count_(state.step_count),
       strain_rate_(state.strain_rate) {
@@ -35,21 +37,32 @@ void Simulation::rebuild_neighbors() {
     double smallest = particles_.radius.empty() ? 0.0 : particles_.radius[0];
     for (double r : particles_.radius) smallest = std::min(smallest, r);
     for (auto& r : particles_.position) r = box_.wrap(r);
-    reorder(particles_, spatial_order(particles_, box_, 2.0 * smallest + params_.skin));
+    SpatialOrder sorted = spatial_order(particles_, box_, 2.0 * smallest + params_.skin,
+                                        2.0 * largest_radius(particles_) + params_.skin);
+    reorder(particles_, sorted.order);
     neighbors_.rebuild(particles_, box_);
+    // The slabs are used whatever the thread count, so that the sum order never changes.
+    schedule_.slab_starts = std::move(sorted.slab_starts);
+    schedule_.classes = sorted.slab_classes;
 }
 
 void Simulation::evaluate_forces(double strain_rate) {
-    compute_forces(model_, box_, strain_rate, params_.drag, neighbors_.pairs(), particles_);
+    compute_forces(model_, box_, strain_rate, params_.drag, neighbors_.pairs(), particles_,
+                   schedule_);
 }
 
 void Simulation::step(double strain_rate) {
     const double dt = params_.time_step;
     const double half = 0.5 * dt;
-    const std::size_t n = particles_.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        particles_.velocity[i] += particles_.force[i] * (half * particles_.inv_mass[i]);
-        particles_.position[i] += particles_.velocity[i] * dt;
+    const auto n = static_cast<long>(particles_.size());
+    Vec3* const velocity = particles_.velocity.data();
+    Vec3* const position = particles_.position.data();
+    const Vec3* const force = particles_.force.data();
+    const double* const inv_mass = particles_.inv_mass.data();
+#pragma omp parallel for schedule(static) num_threads(params_.threads) if (params_.threads > 1)
+    for (long i = 0; i < n; ++i) {
+        velocity[i] += force[i] * (half * inv_mass[i]);
+        position[i] += velocity[i] * dt;
     }
     if (strain_rate != 0.0) {
         deform_affinely(box_, particles_.position, std::exp(strain_rate * dt));
@@ -57,9 +70,12 @@ void Simulation::step(double strain_rate) {
     if (neighbors_.needs_rebuild(particles_, box_)) rebuild_neighbors();
     evaluate_forces(strain_rate);
     strain_rate_ = strain_rate;
-    for (std::size_t i = 0; i < n; ++i) {
-        particles_.velocity[i] += particles_.force[i] * (half * particles_.inv_mass[i]);
-    }
+    // The list rebuild may have reordered the particles: take the pointers again.
+    Vec3* const v = particles_.velocity.data();
+    const Vec3* const f = particles_.force.data();
+    const double* const w = particles_.inv_mass.data();
+#pragma omp parallel for schedule(static) num_threads(params_.threads) if (params_.threads > 1)
+    for (long i = 0; i < n; ++i) v[i] += f[i] * (half * w[i]);
     ++step_count_;
 }
 

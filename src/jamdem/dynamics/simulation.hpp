@@ -43,6 +43,7 @@ struct SimulationParams {
     double time_step = 0.0;  // [s], checked by check_time_step() beforehand
     double drag = 0.0;       // background drag γ_b [kg/s]
     double skin = 0.0;       // Verlet skin [m]
+    int threads = 1;         // for forces and integration; results do not depend on it
 };
 
 /// The dynamic state of a Simulation, enough to continue it bit for bit (checkpoints).
@@ -104,6 +105,7 @@ private:
     ContactModel model_;
     SimulationParams params_;
     VerletList neighbors_;
+    ForceSchedule schedule_;  // slabs of the spatial order, set at every list rebuild
     double solid_volume_ = 0.0;
     std::uint64_t step_count_ = 0;
     double strain_rate_ = 0.0;  // of the last step

@@ -217,6 +217,7 @@ RunConfig config_from_table(const toml::table& root, const std::string& origin) 
     Section dyn(root, "dynamics", origin);
     dyn.real("time_step", c.dynamics.time_step, 0.0, kInf, false, true);
     dyn.real("skin", c.dynamics.skin, 0.0, kInf, false, true);
+    dyn.integer("threads", c.dynamics.threads, 0, 1024);
     dyn.reject_unknown();
 
     Section pro(root, "protocol", origin);
@@ -400,6 +401,7 @@ std::string to_toml(const RunConfig& c) {
     s += "\n[dynamics]\n";
     s += fmt::format("time_step = {}\n", real(c.dynamics.time_step));
     s += fmt::format("skin = {}\n", real(c.dynamics.skin));
+    s += fmt::format("threads = {}\n", c.dynamics.threads);
     s += "\n[protocol]\n";
     s += fmt::format("kind = \"{}\"\n", kind_name(c.protocol.kind));
     s += fmt::format("initial_phi = {}\n", real(c.protocol.initial_phi));

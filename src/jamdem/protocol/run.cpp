@@ -104,8 +104,9 @@ static_assert(std::is_trivially_copyable_v<Cursor>);
 constexpr std::uint64_t kCheckpointMagic = 0x314b43444d414a;  // "JAMDCK1"
 
 std::string comparable(RunConfig c) {
-    // Thread count and directory do not change results; everything else must match to resume.
+    // Thread counts and directory do not change results; everything else must match to resume.
     c.output.threads = 0;
+    c.dynamics.threads = 0;
     c.output.directory = "";
     return to_toml(c);
 }
@@ -151,7 +152,10 @@ public:
 
 private:
     SimulationParams params() const {
-        return {resolved_.time_step, config_.material.drag, resolved_.skin};
+        const int threads = config_.dynamics.threads > 0
+                                ? config_.dynamics.threads
+                                : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+        return {resolved_.time_step, config_.material.drag, resolved_.skin, threads};
     }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
 

@@ -30,6 +30,7 @@ struct SystemConfig {
 struct DynamicsConfig {
     double time_step = 0.0;  // [s]; 0 = t_c/50 of the fastest pair (contact/regime.hpp)
     double skin = 0.0;       // Verlet skin [m]; 0 = 0.5 d_S, as in the LAMMPS peer scripts
+    int threads = 1;         // threads of one simulation; 0 = hardware threads; no effect on results
 };
 
 struct ProtocolConfig {
