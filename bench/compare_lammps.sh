@@ -24,7 +24,7 @@ for r in $(seq 1 "$reps"); do
         bash "$peer/bench.sh" "$work" 1 >/dev/null 2>&1 || { echo "LAMMPS run failed"; exit 1; }
     mv "$work/bench_results.tsv" "$work/lammps.$r.tsv"
     echo "repetition $r/$reps: jamdem"
-    "$here/build/bench/bench/jamdem_bench" --benchmark_format=json \
+    "$here/build/bench/bench/jamdem_bench" --benchmark_filter=peer_benchmark --benchmark_format=json \
         > "$work/jamdem.$r.json" 2>/dev/null
 done
 
