@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "jamdem/io/config.hpp"
 #include "jamdem/protocol/run.hpp"
@@ -60,7 +62,7 @@ TEST(Run, MonodisperseBranchJamsNearPointSixFour) {
 
 // The second protocol: quasistatic jumps with FIRE minimisation. Minimised states are exactly
 // force-balanced, so the network just above φ_J is isostatic: Z* → 2d = 6 (minus the d
-// global translations of a periodic system, 6/N_nr).
+// global translations of a periodic system, 6/N_nr). The way up goes in coarser jumps.
 TEST(Run, EnergyMinimisationJamsIsostatically) {
     const fs::path dir = fs::temp_directory_path() / "jamdem_run_test_fire";
     fs::remove_all(dir);
@@ -73,12 +75,25 @@ TEST(Run, EnergyMinimisationJamsIsostatically) {
         phi_max = 0.70
         phi_end = 0.62
         delta_phi = 0.002
+        compression_delta_phi = 0.01
         [relaxation]
         method = "fire"
         [output]
         snapshot_every = 0
     )", "test", {"output.directory=" + dir.string()});
     const RunOutcome outcome = execute_run(config);
+    // One time-series row per jump: (0.70 − 0.30) / 0.01 up, (0.70 − 0.62) / 0.002 down.
+    std::ifstream series(dir / "timeseries.csv");
+    std::string line;
+    std::getline(series, line);
+    int up = 0, down = 0;
+    while (std::getline(series, line)) {
+        const std::string phase = line.substr(line.find(',', line.find(',') + 1) + 1, 1);
+        up += phase == "0";
+        down += phase == "2";
+    }
+    EXPECT_EQ(up, 40);
+    EXPECT_EQ(down, 40);
     const BranchAnalysis& b = outcome.branch;
     ASSERT_EQ(b.status, JammingStatus::found);
     std::printf("FIRE, N = 500: φ_J = %.4f ± %.4f (pressure fit %.4f), Z* = %.3f\n", b.phi_j,
@@ -124,6 +139,9 @@ TEST(Config, ErrorsNameTheKeyAndRange) {
     EXPECT_NE(message("[system]\nsizeratio = 0.5\n").find("system.sizeratio is not a known key"),
               std::string::npos);
     EXPECT_NE(message("[protocol]\nphi_max = 0.2\n").find("protocol.phi_max"), std::string::npos);
+    EXPECT_NE(message("[protocol]\ncompression_delta_phi = 0.2\n")
+                  .find("protocol.compression_delta_phi = 0.2 is outside the allowed range [0, 0.1]"),
+              std::string::npos);
     EXPECT_NE(message("[material]\nstiffness = -1\n").find("material.stiffness"),
               std::string::npos);
     EXPECT_NE(message("[materials]\n").find("[materials] is not a known section"),

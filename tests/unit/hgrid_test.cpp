@@ -122,8 +122,9 @@ TEST(VerletList, AffineCompressionTriggersRebuildBeforeAContactIsMissed) {
     VerletList verlet(skin);
     verlet.rebuild(s.particles, s.box);
     int steps_without_rebuild = 0;
-    for (int step = 0; step < 400 && !verlet.needs_rebuild(s.particles, s.box); ++step) {
+    for (int step = 0; step < 2000; ++step) {
         deform_affinely(s.box, s.particles.position, 0.9999);
+        if (!verlet.refresh(s.particles, s.box)) break;
         const auto contacts = sorted_pairs(brute_force_pairs(s.particles, s.box, 0.0));
         const auto listed = sorted_pairs(verlet.pairs());
         ASSERT_TRUE(std::includes(listed.begin(), listed.end(), contacts.begin(), contacts.end()))
@@ -131,9 +132,13 @@ TEST(VerletList, AffineCompressionTriggersRebuildBeforeAContactIsMissed) {
         ++steps_without_rebuild;
     }
     EXPECT_GT(steps_without_rebuild, 0);
-    EXPECT_LT(steps_without_rebuild, 400) << "pure compression never triggered a rebuild";
+    EXPECT_LT(steps_without_rebuild, 2000) << "pure compression never asked for a rebuild";
+    EXPECT_GT(verlet.refilter_count(), verlet.rebuild_count())
+        << "the inner list was never refiltered from the outer one";
 }
 
+// Both levels at work: the force loop's list must hold every contact (brute-force twin) and
+// no pair beyond the skin, while particles diffuse and the box shrinks.
 TEST(VerletList, ListStaysCompleteWhileParticlesMoveAndBoxShrinks) {
     Snapshot s = test::random_system(800, 0.5, 0.5, 0.5, 9);
     const double skin = 0.25 * 1.5e-3;
@@ -145,18 +150,23 @@ TEST(VerletList, ListStaysCompleteWhileParticlesMoveAndBoxShrinks) {
             r += Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)} * 2e-5;
         }
         deform_affinely(s.box, s.particles.position, 0.99995);
-        if (verlet.needs_rebuild(s.particles, s.box)) {
+        if (!verlet.refresh(s.particles, s.box)) {
             for (auto& r : s.particles.position) r = s.box.wrap(r);
             verlet.rebuild(s.particles, s.box);
         }
         Particles wrapped = s.particles;
         for (auto& r : wrapped.position) r = s.box.wrap(r);
         const auto contacts = sorted_pairs(brute_force_pairs(wrapped, s.box, 0.0));
+        const auto within_skin = sorted_pairs(brute_force_pairs(wrapped, s.box, skin));
         const auto listed = sorted_pairs(verlet.pairs());
         ASSERT_TRUE(std::includes(listed.begin(), listed.end(), contacts.begin(), contacts.end()))
             << "step " << step;
+        ASSERT_TRUE(std::includes(within_skin.begin(), within_skin.end(), listed.begin(),
+                                  listed.end()))
+            << "step " << step << ": a listed pair is farther apart than the skin";
     }
     EXPECT_GT(verlet.rebuild_count(), 1u);
+    EXPECT_GT(verlet.refilter_count(), verlet.rebuild_count());
 }
 
 }  // namespace

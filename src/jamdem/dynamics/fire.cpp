@@ -109,7 +109,7 @@ MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
                                      particles_.force[i] * steer;
             particles_.position[i] += particles_.velocity[i] * dt;
         }
-        if (neighbors_.needs_rebuild(particles_, box_)) {
+        if (!neighbors_.refresh(particles_, box_)) {
             rebuild_neighbors();
             set_inertia();
         }

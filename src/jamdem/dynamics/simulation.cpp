@@ -67,7 +67,7 @@ void Simulation::step(double strain_rate) {
     if (strain_rate != 0.0) {
         deform_affinely(box_, particles_.position, std::exp(strain_rate * dt));
     }
-    if (neighbors_.needs_rebuild(particles_, box_)) rebuild_neighbors();
+    if (!neighbors_.refresh(particles_, box_)) rebuild_neighbors();
     evaluate_forces(strain_rate);
     strain_rate_ = strain_rate;
     // The list rebuild may have reordered the particles: take the pointers again.
@@ -82,7 +82,7 @@ void Simulation::step(double strain_rate) {
 void Simulation::deform(double factor) {
     deform_affinely(box_, particles_.position, factor);
     for (auto& v : particles_.velocity) v = {};
-    if (neighbors_.needs_rebuild(particles_, box_)) rebuild_neighbors();
+    if (!neighbors_.refresh(particles_, box_)) rebuild_neighbors();
     strain_rate_ = 0.0;
     evaluate_forces(0.0);
 }

@@ -236,6 +236,7 @@ RunConfig config_from_table(const toml::table& root, const std::string& origin) 
     pro.real("decompression_rate", c.protocol.decompression_rate, 0.0, 1.0, true);
     pro.real("phi_end", c.protocol.phi_end, 0.0, 1.0, true, true);
     pro.real("delta_phi", c.protocol.delta_phi, 0.0, 0.1, true);
+    pro.real("compression_delta_phi", c.protocol.compression_delta_phi, 0.0, 0.1, false);
     pro.reject_unknown();
     if (!(c.protocol.phi_max > c.protocol.initial_phi)) {
         pro.fail("protocol.phi_max", fmt::format("= {} must exceed protocol.initial_phi = {}",
@@ -412,6 +413,7 @@ std::string to_toml(const RunConfig& c) {
     s += fmt::format("decompression_rate = {}\n", real(c.protocol.decompression_rate));
     s += fmt::format("phi_end = {}\n", real(c.protocol.phi_end));
     s += fmt::format("delta_phi = {}\n", real(c.protocol.delta_phi));
+    s += fmt::format("compression_delta_phi = {}\n", real(c.protocol.compression_delta_phi));
     s += "\n[relaxation]\n";
     s += fmt::format("method = \"{}\"\n", method_name(c.relaxation.method));
     s += fmt::format("kinetic_ratio = {}\n", real(c.relaxation.kinetic_ratio));

@@ -4,30 +4,27 @@
 
 namespace jamdem {
 
-void VerletList::rebuild(const Particles& particles, const PeriodicBox& box) {
-    grid_.build(particles, box, skin_, pairs_);
-    reference_fractional_.resize(particles.size());
+void VerletList::Reference::take(const Particles& particles, const PeriodicBox& box) {
+    fractional.resize(particles.size());
     for (std::size_t i = 0; i < particles.size(); ++i) {
-        reference_fractional_[i] = box.to_fractional(particles.position[i]);
+        fractional[i] = box.to_fractional(particles.position[i]);
     }
-    reference_lengths_ = box.lengths();
-    max_radius_ = largest_radius(particles);
-    ++rebuilds_;
+    lengths = box.lengths();
 }
 
-bool VerletList::needs_rebuild(const Particles& particles, const PeriodicBox& box) const {
-    if (reference_fractional_.size() != particles.size()) return true;
+bool VerletList::Reference::gaps_exceed(const Particles& particles, const PeriodicBox& box,
+                                        double skin, double max_radius, double margin) const {
+    if (fractional.size() != particles.size()) return false;
     const Vec3& len = box.lengths();
-    const double s = std::min({len.x / reference_lengths_.x, len.y / reference_lengths_.y,
-                               len.z / reference_lengths_.z});
-    const double budget = s * skin_ - std::max(0.0, 1.0 - s) * 2.0 * max_radius_;
-    if (budget <= 0.0) return true;
+    const double s = std::min({len.x / lengths.x, len.y / lengths.y, len.z / lengths.z});
+    const double budget = s * skin - std::max(0.0, 1.0 - s) * 2.0 * max_radius - margin;
+    if (budget <= 0.0) return false;
     double first = 0.0;
     double second = 0.0;
     for (std::size_t i = 0; i < particles.size(); ++i) {
         // Positions are not wrapped between builds, so the offset needs no minimum image.
         const Vec3 moved =
-            box.from_fractional(box.to_fractional(particles.position[i]) - reference_fractional_[i]);
+            box.from_fractional(box.to_fractional(particles.position[i]) - fractional[i]);
         const double u2 = norm2(moved);
         if (u2 > second * second) {
             const double u = std::sqrt(u2);
@@ -37,10 +34,50 @@ bool VerletList::needs_rebuild(const Particles& particles, const PeriodicBox& bo
             } else {
                 second = u;
             }
-            if (first + second >= budget) return true;
+            if (first + second >= budget) return false;
         }
     }
-    return false;
+    return true;
+}
+
+void VerletList::rebuild(const Particles& particles, const PeriodicBox& box) {
+    grid_.build(particles, box, skin_, outer_);
+    outer_reference_.take(particles, box);
+    max_radius_ = largest_radius(particles);
+    ++rebuilds_;
+    refilter(particles, box);
+}
+
+bool VerletList::refresh(const Particles& particles, const PeriodicBox& box) {
+    if (inner_reference_.gaps_exceed(particles, box, inner_skin_, max_radius_, 0.0)) return true;
+    if (!outer_reference_.gaps_exceed(particles, box, skin_, max_radius_, inner_skin_)) {
+        return false;
+    }
+    refilter(particles, box);
+    return true;
+}
+
+void VerletList::refilter(const Particles& particles, const PeriodicBox& box) {
+    const auto n = static_cast<Index>(particles.size());
+    const std::array<Vec3, 27> shift = image_shifts(box);
+    inner_.offsets.assign(1, 0);
+    inner_.offsets.reserve(n + 1);
+    inner_.neighbors.clear();
+    inner_.image.clear();
+    for (Index i = 0; i < n; ++i) {
+        const Vec3 ri = particles.position[i];
+        for (Index k = outer_.offsets[i]; k < outer_.offsets[i + 1]; ++k) {
+            const Index j = outer_.neighbors[k];
+            const double reach = particles.radius[i] + particles.radius[j] + inner_skin_;
+            if (norm2(ri - particles.position[j] + shift[outer_.image[k]]) < reach * reach) {
+                inner_.neighbors.push_back(j);
+                inner_.image.push_back(outer_.image[k]);
+            }
+        }
+        inner_.offsets.push_back(static_cast<Index>(inner_.neighbors.size()));
+    }
+    inner_reference_.take(particles, box);
+    ++refilters_;
 }
 
 }  // namespace jamdem

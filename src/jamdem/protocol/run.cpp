@@ -568,8 +568,10 @@ RunOutcome Driver::execute() {
         switch (cursor_.phase) {
             case Phase::compress:
                 if (quasistatic) {
+                    const double jump = pc.compression_delta_phi > 0.0 ? pc.compression_delta_phi
+                                                                       : pc.delta_phi;
                     while (pc.phi_max - sim_->packing_fraction() > 1e-9) {
-                        jump_to(std::min(sim_->packing_fraction() + pc.delta_phi, pc.phi_max));
+                        jump_to(std::min(sim_->packing_fraction() + jump, pc.phi_max));
                         checkpoint_when_due();
                     }
                 } else {

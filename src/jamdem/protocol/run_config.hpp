@@ -43,6 +43,7 @@ struct ProtocolConfig {
     double decompression_rate = 1e-4;  // |d ln V| per t_c,LL
     double phi_end = 0.55;             // end of decompression
     double delta_phi = 0.002;          // spacing of static states (and quasistatic jumps)
+    double compression_delta_phi = 0.0;  // quasistatic jumps up to φ_max; 0 = delta_phi
 };
 
 /// When a state counts as static (relaxed at fixed volume). damped: E_kin ≤ kinetic_ratio ·
