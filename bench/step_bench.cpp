@@ -5,7 +5,7 @@
 // untimed steps, so a "faster" change that alters results shows up beside its timing (and the
 // same hash at every thread count shows that threads do not change a bit).
 // Scaling families: threads and N (the peer packings tiled k × k × k, up to 384 000 particles),
-// and δ at fixed N = 6000, X_S = 0.3 (dense packings at φ = 0.80, above every φ_J, made here by
+// and δ at fixed N = 6000, X_S = 0.3 (jammed packings at φ = 0.80, 0.86 at δ = 0.1, made here by
 // quasistatic jumps with a short FIRE minimisation after each).
 #include <benchmark/benchmark.h>
 
@@ -37,12 +37,12 @@ double position_hash(const Particles& p, const PeriodicBox& box) {
     return static_cast<double>(h >> 12);
 }
 
-// The paper's model, dt and skin (0.5 d_S) for a packing of one or two species.
-Simulation paper_simulation(Snapshot s, double size_ratio, int threads) {
+// The paper's model, dt (times dt_factor) and skin (0.5 d_S) for a packing of one or two species.
+Simulation paper_simulation(Snapshot s, double size_ratio, int threads, double dt_factor = 1.0) {
     const Material material;
     const auto masses = species_min_mass(s.particles, size_ratio < 1.0 ? 2 : 1);
     const ContactModel model = make_contact_model(material, masses);
-    const double dt = default_time_step(pair_regimes(model, masses, material.drag));
+    const double dt = dt_factor * default_time_step(pair_regimes(model, masses, material.drag));
     const double skin = 0.5 * 2.0 * material.large_radius * size_ratio;
     return Simulation(std::move(s.particles), s.box, model, {dt, material.drag, skin, threads});
 }
@@ -73,20 +73,26 @@ Simulation peer_case(char name, double size_ratio, int threads = 1, int tiles = 
     return paper_simulation(tiled(s, tiles), size_ratio, threads);
 }
 
-// N = 6000 spheres at δ, X_S = 0.3 (δ = 1: one species) at φ = 0.80: ten affine jumps from a
-// random start, each followed by at most 2000 FIRE steps, the last by up to 50 000 (a static
-// packing: the timed steps rebuild the list about as rarely as on the peer packings).
+// N = 6000 spheres at δ, X_S = 0.3 (δ = 1: one species), jammed: φ = 0.80, or 0.86 at δ = 0.1,
+// whose φ_J lies above 0.80. Ten affine jumps from a random start, each followed by at most
+// 2000 FIRE steps, the last by up to 50 000 (a static packing: the timed steps rebuild the list
+// about as rarely as on the peer packings). At δ = 0.1 the jammed small spheres, each pressed by
+// several of the paper's overdamped dashpots, are unstable at t_c/50 (docs/physics.md), so that
+// case steps at dt/8, the bound for 12 such contacts; the cost of a static step does not
+// depend on dt.
 Simulation delta_case(double size_ratio, int threads) {
     const Material material;
     const double x_small = size_ratio < 1.0 ? 0.3 : 0.0;
+    const double phi = size_ratio < 0.15 ? 0.86 : 0.80;
     const BidisperseCounts c = bidisperse_counts(6000, size_ratio, x_small);
     Snapshot start = random_packing(bidisperse_kinds(c.large, c.small, size_ratio, material), 0.3,
                                     0.0, 7);
-    Simulation sim = paper_simulation(std::move(start), size_ratio, threads);
+    Simulation sim = paper_simulation(std::move(start), size_ratio, threads,
+                                      size_ratio < 0.15 ? 0.125 : 1.0);
     MinimizeSettings settings;
     settings.max_steps = 2000;
     for (int jump = 1; jump <= 10; ++jump) {
-        sim.deform(std::cbrt(sim.packing_fraction() / (0.3 + 0.05 * jump)));
+        sim.deform(std::cbrt(sim.packing_fraction() / (0.3 + (phi - 0.3) * jump / 10.0)));
         if (jump == 10) settings.max_steps = 50000;
         sim.minimize(settings);
     }
@@ -97,9 +103,12 @@ void measure_steps(benchmark::State& state, Simulation& sim, double strain_rate)
     sim.run(200);
     state.counters["hash"] = position_hash(sim.particles(), sim.box());
     const std::size_t rebuilds = sim.neighbors().rebuild_count();
+    const std::size_t refilters = sim.neighbors().refilter_count();
     for (auto _ : state) sim.step(strain_rate);
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(sim.particles().size()));
     state.counters["rebuilds"] = static_cast<double>(sim.neighbors().rebuild_count() - rebuilds);
+    state.counters["refilters"] =
+        static_cast<double>(sim.neighbors().refilter_count() - refilters);
     state.counters["dt"] = sim.params().time_step;
     const auto n = static_cast<double>(sim.particles().size());
     state.counters["pairs/N"] = static_cast<double>(sim.neighbors().pairs().pair_count()) / n;

@@ -1,4 +1,5 @@
-// The protocol end to end on small systems: jamming of a monodisperse packing, config round trip.
+// The protocol end to end on small systems: jamming of a monodisperse packing (damped DEM and
+// energy minimisation; the cli tests run the default DEM with FIRE), config round trip.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,6 +27,7 @@ RunConfig small_monodisperse(const std::string& directory) {
         phi_end = 0.60
         delta_phi = 0.004
         [relaxation]
+        method = "damped"
         max_steps = 100000
         [output]
         snapshot_every = 0

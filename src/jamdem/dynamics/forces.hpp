@@ -103,10 +103,12 @@ ForceTotals pair_loop(const Law& law, const ContactTable& table, const PeriodicB
     const auto classes = static_cast<long>(schedule.classes);
     const auto count = static_cast<long>(slabs);
     const Index* const starts = schedule.slab_starts.data();
-    // One team for all classes; each class ends at the barrier of its work-sharing loop.
+    // One team for all classes; each class ends at the barrier of its work-sharing loop. Static
+    // chunks give each thread the same stretch of z in every class (and in the integration
+    // loops), so its particles stay in its own cache instead of moving between cores.
 #pragma omp parallel num_threads(schedule.threads) if (schedule.threads > 1)
     for (long c = 0; c < classes; ++c) {
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(static)
         for (long s = c; s < count; s += classes) {
             for (Index i = starts[s]; i < starts[s + 1]; ++i) particle(i);
         }

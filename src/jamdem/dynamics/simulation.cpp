@@ -13,7 +13,7 @@ Simulation::Simulation(Particles particles, PeriodicBox box, ContactModel model,
       box_(box),
       model_(std::move(model)),
       params_(params),
-      neighbors_(params.skin),
+      neighbors_(params.skin, params.threads),
       schedule_{{}, 1, params.threads},
       solid_volume_(solid_volume(particles_)) {
     rebuild_neighbors();
@@ -25,7 +25,7 @@ Simulation::Simulation(SimulationState state, ContactModel model, SimulationPara
       box_(state.box),
       model_(std::move(model)),
       params_(params),
-      neighbors_(params.skin),
+      neighbors_(params.skin, params.threads),
       schedule_{{}, 1, params.threads},
       solid_volume_(solid_volume(particles_)),
       step_count_(state.step_count),

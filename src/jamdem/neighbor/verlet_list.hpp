@@ -21,8 +21,9 @@ namespace jamdem {
 
 class VerletList {
 public:
-    /// skin [m] > 0.
-    explicit VerletList(double skin) : skin_(skin), inner_skin_(skin / kInnerSkinDivisor) {}
+    /// skin [m] > 0; threads for the displacement check (no effect on results).
+    explicit VerletList(double skin, int threads = 1)
+        : skin_(skin), inner_skin_(skin / kInnerSkinDivisor), threads_(threads) {}
 
     /// Unconditional rebuild of both levels (after particles were added, removed or reordered).
     void rebuild(const Particles& particles, const PeriodicBox& box);
@@ -48,12 +49,13 @@ private:
         void take(const Particles& particles, const PeriodicBox& box);
         // Whether every gap that was ≥ skin when the reference was taken still exceeds margin.
         bool gaps_exceed(const Particles& particles, const PeriodicBox& box, double skin,
-                         double max_radius, double margin) const;
+                         double max_radius, double margin, int threads) const;
     };
     void refilter(const Particles& particles, const PeriodicBox& box);
 
     double skin_;
     double inner_skin_;
+    int threads_;
     HierarchicalGrid grid_;
     PairList outer_;
     PairList inner_;

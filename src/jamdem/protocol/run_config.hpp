@@ -53,7 +53,7 @@ struct ProtocolConfig {
 /// no contact left. For both, a state below that energy has no force network (analysis).
 /// Checked every check_every steps, giving up after max_steps (recorded as not converged).
 struct RelaxationConfig {
-    RelaxationMethod method = RelaxationMethod::damped;
+    RelaxationMethod method = RelaxationMethod::fire;  // converged at least cost (docs/protocol.md)
     double kinetic_ratio = 1e-6;
     double force_ratio = 1e-4;
     double kinetic_floor = 1e-16;
