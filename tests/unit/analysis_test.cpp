@@ -289,7 +289,7 @@ TEST(Jamming, SecondJumpMustStandOutOfTheContinuousRise) {
         std::vector<BranchState> states;
         for (int k = 0; k <= 10; ++k) {
             const double phi = 0.65 + 0.01 * k;
-            states.push_back({phi, 0.9, 0.1 + 0.02 * k + (k >= 6 ? extra : 0.0), 6.0, phi - 0.64});
+            states.push_back({phi, 0.9, 0.04 + 0.02 * k + (k >= 6 ? extra : 0.0), 6.0, phi - 0.64});
         }
         states.insert(states.begin(), BranchState{0.64, 0.0, 0.0, 0.0, 0.0});
         return states;
@@ -321,7 +321,28 @@ TEST(Jamming, SteepRiseRightAboveJammingIsTheFirstJumpNotASecond) {
     EXPECT_FALSE(b.second_transition) << "φ_J^c = " << b.phi_jc;
     BranchOptions no_skip;
     no_skip.skip_first_intervals = 0;
+    no_skip.join_factor = 0.0;
     EXPECT_TRUE(analyze_branch(states, no_skip).second_transition);
+}
+
+TEST(Jamming, SmallSpheresAlreadyInTheNetworkAtJammingMakeNoSecondTransition) {
+    // The quick diagram's δ = 0.5, X_S = 0.1 (Δφ = 0.005): n_S = 0.66 at φ_J, and the tail of
+    // that first rise spans two intervals, the second adding 0.068 — steeper than 3× the
+    // continuous rise and above the floor, but fewer small spheres than joined at φ_J.
+    const std::vector<double> n_small = {0.659, 0.693, 0.761, 0.783, 0.809, 0.835,
+                                         0.854, 0.863, 0.882, 0.895, 0.913, 0.925};
+    std::vector<BranchState> states = {{0.665, 0.0, 0.0, 0.0, 0.0}};
+    for (std::size_t k = 0; k < n_small.size(); ++k) {
+        const double phi = 0.670 + 0.005 * static_cast<double>(k);
+        states.push_back({phi, 0.998, n_small[k], 6.1, phi - 0.668});
+    }
+    const BranchAnalysis b = analyze_branch(states);
+    EXPECT_NEAR(b.phi_jc, 0.6775, 1e-12);
+    EXPECT_NEAR(b.second_jump, 0.068, 1e-12);
+    EXPECT_FALSE(b.second_transition);
+    BranchOptions no_join_rule;
+    no_join_rule.join_factor = 0.0;
+    EXPECT_TRUE(analyze_branch(states, no_join_rule).second_transition);
 }
 
 TEST(Jamming, RiseAtTheDensestEndIsNotASecondTransition) {

@@ -110,7 +110,8 @@ BranchAnalysis analyze_branch(const std::vector<BranchState>& states,
     out.second_jump = after.n_small - before.n_small;
     out.continuous_rise = std::max(0.0, median(others)) * (after.phi - before.phi);
     out.second_transition = out.second_jump > options.min_jump &&
-                            out.second_jump > options.jump_factor * out.continuous_rise;
+                            out.second_jump > options.jump_factor * out.continuous_rise &&
+                            out.second_jump > options.join_factor * out.n_small;
     return out;
 }
 

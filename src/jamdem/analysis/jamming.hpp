@@ -25,6 +25,8 @@ struct BranchOptions {
     std::size_t pressure_fit_points = 5;  // jammed states just above φ_J in the fit p ∝ φ − φ_J
     double jump_factor = 3.0;  // second jump: Δn_S > jump_factor × the continuous rise over it
     double min_jump = 0.05;    // and Δn_S > min_jump (an absolute floor against noise)
+    double join_factor = 1.0;  // and Δn_S > join_factor × n_S at φ_J: more small spheres join at
+                               // φ_J^c than with the large network at φ_J
     std::size_t skip_first_intervals = 1;  // intervals right above φ_J belong to the first jump
 };
 
