@@ -21,6 +21,7 @@ import csv
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 
@@ -56,7 +57,7 @@ def run(cmd, **kw):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("jamdem")
-    ap.add_argument("outdir")
+    ap.add_argument("outdir", help="working directory (its jamdem/ and lammps/ are replaced)")
     ap.add_argument("--size-ratio", type=float, default=1.0)
     ap.add_argument("--x-small", type=float, default=0.0)
     ap.add_argument("--particles", type=int, default=2000)
@@ -71,6 +72,10 @@ def main():
     out = os.path.abspath(a.outdir)
     os.makedirs(out, exist_ok=True)
     jam = os.path.join(out, "jamdem")
+    # A fresh comparison every time: jamdem refuses to resume a run directory of another
+    # configuration (a changed default, say) and LAMMPS does not resume at all.
+    for own in (jam, os.path.join(out, "lammps")):
+        shutil.rmtree(own, ignore_errors=True)
 
     sets = {
         "system.particles": a.particles, "system.size_ratio": a.size_ratio,
@@ -80,7 +85,8 @@ def main():
         "protocol.phi_max": a.phi_max, "protocol.phi_end": a.phi_end,
         "protocol.delta_phi": a.delta_phi,
         # The branch itself, as LAMMPS has it: no relaxation, the rattler rule alone.
-        "relaxation.max_steps": 1, "relaxation.potential_floor": 1e-300,
+        "relaxation.method": "damped", "relaxation.max_steps": 1,
+        "relaxation.potential_floor": 1e-300,
         "output.snapshot_every": 0, "output.threads": 1,
     }
     cmd = [a.jamdem, "run", "-q", "-o", jam]
