@@ -59,9 +59,6 @@ ForceTotals pair_loop(const Law& law, const ContactTable& table, const PeriodicB
     const std::array<Vec3, 27> shift = image_shifts(box);
     Vec3* const force = kMeasure ? nullptr : forces->data();
     ForceTotals totals;
-    if constexpr (!kMeasure) {
-        for (Index i = 0; i < n; ++i) force[i] = {};
-    }
     auto particle = [&](Index i) {
         const Vec3 ri = position[i];
         const Vec3 vi = velocity[i];
@@ -97,6 +94,9 @@ ForceTotals pair_loop(const Law& law, const ContactTable& table, const PeriodicB
     };
     const std::size_t slabs = schedule.slab_starts.empty() ? 0 : schedule.slab_starts.size() - 1;
     if (kMeasure || slabs == 0) {
+        if constexpr (!kMeasure) {
+            for (Index i = 0; i < n; ++i) force[i] = {};
+        }
         for (Index i = 0; i < n; ++i) particle(i);
         return totals;
     }
@@ -104,13 +104,18 @@ ForceTotals pair_loop(const Law& law, const ContactTable& table, const PeriodicB
     const auto count = static_cast<long>(slabs);
     const Index* const starts = schedule.slab_starts.data();
     // One team for all classes; each class ends at the barrier of its work-sharing loop. Static
-    // chunks give each thread the same stretch of z in every class (and in the integration
-    // loops), so its particles stay in its own cache instead of moving between cores.
+    // chunks give each thread the same stretch of z in every class, in the zeroing and in the
+    // integration loops (particles are sorted by z), so its particles stay in its own cache
+    // instead of moving between cores.
 #pragma omp parallel num_threads(schedule.threads) if (schedule.threads > 1)
-    for (long c = 0; c < classes; ++c) {
+    {
 #pragma omp for schedule(static)
-        for (long s = c; s < count; s += classes) {
-            for (Index i = starts[s]; i < starts[s + 1]; ++i) particle(i);
+        for (long i = 0; i < static_cast<long>(n); ++i) force[i] = {};
+        for (long c = 0; c < classes; ++c) {
+#pragma omp for schedule(static)
+            for (long s = c; s < count; s += classes) {
+                for (Index i = starts[s]; i < starts[s + 1]; ++i) particle(i);
+            }
         }
     }
     return totals;
