@@ -103,19 +103,27 @@ ForceTotals pair_loop(const Law& law, const ContactTable& table, const PeriodicB
     const auto classes = static_cast<long>(schedule.classes);
     const auto count = static_cast<long>(slabs);
     const Index* const starts = schedule.slab_starts.data();
+    auto slab = [&](long s) {
+        for (Index i = starts[s]; i < starts[s + 1]; ++i) particle(i);
+    };
+    if (schedule.threads <= 1) {  // the same order, without a team
+        for (Index i = 0; i < n; ++i) force[i] = {};
+        for (long c = 0; c < classes; ++c) {
+            for (long s = c; s < count; s += classes) slab(s);
+        }
+        return totals;
+    }
     // One team for all classes; each class ends at the barrier of its work-sharing loop. Static
     // chunks give each thread the same stretch of z in every class, in the zeroing and in the
     // integration loops (particles are sorted by z), so its particles stay in its own cache
     // instead of moving between cores.
-#pragma omp parallel num_threads(schedule.threads) if (schedule.threads > 1)
+#pragma omp parallel num_threads(schedule.threads)
     {
 #pragma omp for schedule(static)
         for (long i = 0; i < static_cast<long>(n); ++i) force[i] = {};
         for (long c = 0; c < classes; ++c) {
 #pragma omp for schedule(static)
-            for (long s = c; s < count; s += classes) {
-                for (Index i = starts[s]; i < starts[s + 1]; ++i) particle(i);
-            }
+            for (long s = c; s < count; s += classes) slab(s);
         }
     }
     return totals;
