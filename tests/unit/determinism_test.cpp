@@ -54,7 +54,8 @@ TEST(Determinism, ThreadCountDoesNotChangeABit) {
     }
 }
 
-// Slabs 2m + 1 apart must never share a listed pair, or threads would race on a force.
+// Slabs 2m + 1 apart must never share a listed pair, or threads would race on a force. Checked
+// on the outer list: every inner list the force loop reads until the next rebuild is part of it.
 TEST(Determinism, ListedPairsStayWithinTheirSlabReach) {
     Simulation sim = compressed(9, 1, 6000, 600, -200.0);
     const Particles& p = sim.particles();
@@ -74,7 +75,7 @@ TEST(Determinism, ListedPairsStayWithinTheirSlabReach) {
     auto slab_of = [&](Index i) {
         return static_cast<long>(std::upper_bound(starts.begin(), starts.end(), i) - starts.begin()) - 1;
     };
-    const PairList& list = sim.neighbors().pairs();
+    const PairList& list = sim.neighbors().outer_pairs();
     std::size_t farthest = 0;
     for (Index i = 0; i + 1 < list.offsets.size(); ++i) {
         for (Index k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {

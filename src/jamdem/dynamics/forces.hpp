@@ -93,23 +93,22 @@ ForceTotals pair_loop(const Law& law, const ContactTable& table, const PeriodicB
         if constexpr (!kMeasure) force[i] += fi - drag * vi;
     };
     const std::size_t slabs = schedule.slab_starts.empty() ? 0 : schedule.slab_starts.size() - 1;
-    if (kMeasure || slabs == 0) {
-        if constexpr (!kMeasure) {
-            for (Index i = 0; i < n; ++i) force[i] = {};
-        }
-        for (Index i = 0; i < n; ++i) particle(i);
-        return totals;
-    }
     const auto classes = static_cast<long>(schedule.classes);
     const auto count = static_cast<long>(slabs);
     const Index* const starts = schedule.slab_starts.data();
     auto slab = [&](long s) {
         for (Index i = starts[s]; i < starts[s + 1]; ++i) particle(i);
     };
-    if (schedule.threads <= 1) {  // the same order, without a team
-        for (Index i = 0; i < n; ++i) force[i] = {};
-        for (long c = 0; c < classes; ++c) {
-            for (long s = c; s < count; s += classes) slab(s);
+    if (kMeasure || slabs == 0 || schedule.threads <= 1) {
+        if constexpr (!kMeasure) {
+            for (Index i = 0; i < n; ++i) force[i] = {};
+        }
+        if (kMeasure || slabs == 0) {
+            for (Index i = 0; i < n; ++i) particle(i);
+        } else {  // the order of the threaded loop below, without a team
+            for (long c = 0; c < classes; ++c) {
+                for (long s = c; s < count; s += classes) slab(s);
+            }
         }
         return totals;
     }

@@ -71,7 +71,9 @@ void VerletList::rebuild(const Particles& particles, const PeriodicBox& box) {
 }
 
 bool VerletList::refresh(const Particles& particles, const PeriodicBox& box) {
-    if (inner_reference_.gaps_exceed(particles, box, inner_skin_, max_radius_, 0.0, threads_)) return true;
+    if (inner_reference_.gaps_exceed(particles, box, inner_skin_, max_radius_, 0.0, threads_)) {
+        return true;
+    }
     if (!outer_reference_.gaps_exceed(particles, box, skin_, max_radius_, inner_skin_, threads_)) {
         return false;
     }

@@ -31,8 +31,11 @@ public:
     /// rebuild() can: the caller must then call it before using pairs().
     [[nodiscard]] bool refresh(const Particles& particles, const PeriodicBox& box);
 
-    /// The inner list: every pair in contact, and no pair farther than the skin.
+    /// The inner list, which the force loop reads: every pair in contact, and the outer pairs
+    /// that were within the inner skin when it was filtered.
     const PairList& pairs() const { return inner_; }
+    /// The outer list, which every inner list is filtered from.
+    const PairList& outer_pairs() const { return outer_; }
     double skin() const { return skin_; }
     std::size_t rebuild_count() const { return rebuilds_; }
     std::size_t refilter_count() const { return refilters_; }
