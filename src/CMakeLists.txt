@@ -8,6 +8,7 @@ add_library(jamdem_core
   jamdem/io/analysis_report.cpp
   jamdem/contact/regime.cpp
   jamdem/dynamics/fire.cpp
+  jamdem/dynamics/force_schedule.cpp
   jamdem/dynamics/simulation.cpp
   jamdem/io/config.cpp
   jamdem/io/lammps_data.cpp

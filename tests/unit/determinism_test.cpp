@@ -54,6 +54,19 @@ TEST(Determinism, ThreadCountDoesNotChangeABit) {
     }
 }
 
+// OpenMP grants one thread inside another parallel region (nesting is off): the schedule then
+// runs every slab on that thread, in the same order, and the trajectory keeps every bit.
+TEST(Determinism, AGrantedTeamSmallerThanAskedDoesNotChangeABit) {
+    const Simulation one = compressed(9, 1, 6000, 200, -200.0);
+    std::vector<Vec3> nested;
+#pragma omp parallel num_threads(2)
+    {
+#pragma omp single
+        nested = compressed(9, 2, 6000, 200, -200.0).particles().position;
+    }
+    EXPECT_TRUE(bit_identical(one.particles().position, nested));
+}
+
 // Slabs 2m + 1 apart must never share a listed pair, or threads would race on a force. Checked
 // on the outer list: every inner list the force loop reads until the next rebuild is part of it.
 TEST(Determinism, ListedPairsStayWithinTheirSlabReach) {

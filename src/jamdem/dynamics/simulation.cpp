@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 #include "jamdem/neighbor/spatial_order.hpp"
 
 namespace jamdem {
@@ -13,8 +15,8 @@ Simulation::Simulation(Particles particles, PeriodicBox box, ContactModel model,
       box_(box),
       model_(std::move(model)),
       params_(params),
-      neighbors_(params.skin, params.threads),
-      schedule_{{}, 1, params.threads},
+      neighbors_(params.skin),
+      moved_(static_cast<std::size_t>(params.threads)),
       solid_volume_(solid_volume(particles_)) {
     rebuild_neighbors();
     evaluate_forces(0.0);
@@ -25,8 +27,8 @@ Simulation::Simulation(SimulationState state, ContactModel model, SimulationPara
       box_(state.box),
       model_(std::move(model)),
       params_(params),
-      neighbors_(params.skin, params.threads),
-      schedule_{{}, 1, params.threads},
+      neighbors_(params.skin),
+      moved_(static_cast<std::size_t>(params.threads)),
       solid_volume_(solid_volume(particles_)),
       step_count_(state.step_count),
       strain_rate_(state.strain_rate) {
@@ -42,8 +44,8 @@ void Simulation::rebuild_neighbors() {
     reorder(particles_, sorted.order);
     neighbors_.rebuild(particles_, box_);
     // The slabs are used whatever the thread count, so that the sum order never changes.
-    schedule_.slab_starts = std::move(sorted.slab_starts);
-    schedule_.classes = sorted.slab_classes;
+    schedule_.set(std::move(sorted.slab_starts), sorted.slab_classes, neighbors_.pairs(),
+                  params_.threads);
 }
 
 void Simulation::evaluate_forces(double strain_rate) {
@@ -54,28 +56,62 @@ void Simulation::evaluate_forces(double strain_rate) {
 void Simulation::step(double strain_rate) {
     const double dt = params_.time_step;
     const double half = 0.5 * dt;
-    const auto n = static_cast<long>(particles_.size());
-    Vec3* const velocity = particles_.velocity.data();
-    Vec3* const position = particles_.position.data();
-    const Vec3* const force = particles_.force.data();
-    const double* const inv_mass = particles_.inv_mass.data();
-#pragma omp parallel for schedule(static) num_threads(params_.threads) if (params_.threads > 1)
-    for (long i = 0; i < n; ++i) {
-        velocity[i] += force[i] * (half * inv_mass[i]);
-        position[i] += velocity[i] * dt;
-    }
-    if (strain_rate != 0.0) {
-        deform_affinely(box_, particles_.position, std::exp(strain_rate * dt));
-    }
-    if (!neighbors_.refresh(particles_, box_)) rebuild_neighbors();
-    evaluate_forces(strain_rate);
+    const bool affine = strain_rate != 0.0;
+    const double scale = std::exp(strain_rate * dt);
+    if (affine) box_.set_lengths(box_.lengths() * scale);
+    schedule_.begin_pass();
+    // Taken before the team starts: a refilter in it changes the reference.
+    const double budget = neighbors_.inner_budget(box_);
+    // One team for the whole step: each thread kicks, drifts and clears the forces of the
+    // particles of its own slabs, the list check is the only barrier, and the force pass
+    // synchronises through the schedule's slab flags alone (dynamics/force_schedule.hpp).
+    std::visit(
+        [&](const auto& law) {
+#pragma omp parallel num_threads(params_.threads) if (params_.threads > 1)
+            {
+                const int thread = omp_get_thread_num();
+                const int team = omp_get_num_threads();
+                ForceSchedule::Share share = schedule_.share(thread, team);
+                {
+                    Vec3* const velocity = particles_.velocity.data();
+                    Vec3* const position = particles_.position.data();
+                    Vec3* const force = particles_.force.data();
+                    const double* const inv_mass = particles_.inv_mass.data();
+                    LargestDisplacements mine;
+                    const Index end = schedule_.slab_start(share.last);
+                    for (Index i = schedule_.slab_start(share.first); i < end; ++i) {
+                        velocity[i] += force[i] * (half * inv_mass[i]);
+                        position[i] += velocity[i] * dt;
+                        if (affine) position[i] *= scale;
+                        force[i] = {};
+                        const double u2 = neighbors_.inner_displacement2(i, position[i], box_);
+                        if (u2 > mine.second * mine.second) mine.add(std::sqrt(u2));
+                    }
+                    moved_[static_cast<std::size_t>(thread)] = mine;
+                }
+#pragma omp barrier
+                LargestDisplacements moved;
+                for (int t = 0; t < team; ++t) moved.merge(moved_[static_cast<std::size_t>(t)]);
+                if (moved.first + moved.second >= budget) {  // the same answer on every thread
+#pragma omp single
+                    if (!neighbors_.refresh(particles_, box_)) rebuild_neighbors();
+                    share = schedule_.share(thread, team);  // a rebuild re-sorts the particles
+                }
+                const PairKernel kernel(law, model_.table, box_, strain_rate, params_.drag,
+                                        neighbors_.pairs(), particles_, particles_.force.data());
+                kernel.forces(schedule_, share);
+                schedule_.wait_for_borders(share);
+                Vec3* const velocity = particles_.velocity.data();
+                const Vec3* const force = particles_.force.data();
+                const double* const inv_mass = particles_.inv_mass.data();
+                const Index end = schedule_.slab_start(share.last);
+                for (Index i = schedule_.slab_start(share.first); i < end; ++i) {
+                    velocity[i] += force[i] * (half * inv_mass[i]);
+                }
+            }
+        },
+        model_.law);
     strain_rate_ = strain_rate;
-    // The list rebuild may have reordered the particles: take the pointers again.
-    Vec3* const v = particles_.velocity.data();
-    const Vec3* const f = particles_.force.data();
-    const double* const w = particles_.inv_mass.data();
-#pragma omp parallel for schedule(static) num_threads(params_.threads) if (params_.threads > 1)
-    for (long i = 0; i < n; ++i) v[i] += f[i] * (half * w[i]);
     ++step_count_;
 }
 

@@ -7,7 +7,10 @@
 /// It owns its particles, box, model and neighbor list; the protocol drives it through step()
 /// and reads observables. At every list rebuild positions are wrapped and particles reordered
 /// spatially: index i is not stable across steps, tag[i] is; between rebuilds a position may
-/// lie outside the box by less than the skin (wrap it with box().wrap() to output it). It does not decide the time step: the caller passes a checked one.
+/// lie outside the box by less than the skin (wrap it with box().wrap() to output it). It does
+/// not decide the time step: the caller passes a checked one. With threads, one OpenMP team
+/// runs a whole step: each thread integrates the particles of its slabs, and the list check
+/// is the one barrier (dynamics/force_schedule.hpp).
 #include <cstdint>
 
 #include "jamdem/dynamics/forces.hpp"
@@ -106,6 +109,7 @@ private:
     SimulationParams params_;
     VerletList neighbors_;
     ForceSchedule schedule_;  // slabs of the spatial order, set at every list rebuild
+    std::vector<LargestDisplacements> moved_;  // per thread, in step()
     double solid_volume_ = 0.0;
     std::uint64_t step_count_ = 0;
     double strain_rate_ = 0.0;  // of the last step

@@ -3,8 +3,8 @@
 /// x fastest, z slowest) of a uniform grid, stable within a cell. Particles that touch then sit
 /// close in memory, so the pair loop's reads of partner data hit the cache. The z layers of
 /// cells are grouped into slabs of consecutive indices, each at least reach/m thick, so that a
-/// listed pair joins particles at most m slabs apart: dynamics/forces.hpp (ForceSchedule) sums
-/// slabs 2m + 1 apart at the same time. m is chosen from the box alone (never from a thread
+/// listed pair joins particles at most m slabs apart: dynamics/force_schedule.hpp orders the
+/// force loop's slabs by it, class (s mod 2m + 1) by class. m is chosen from the box alone (never from a thread
 /// count) to give each of the 2m + 1 classes as many slabs as the box allows.
 #include <vector>
 

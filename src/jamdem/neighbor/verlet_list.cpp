@@ -1,6 +1,7 @@
 #include "jamdem/neighbor/verlet_list.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace jamdem {
 
@@ -12,54 +13,24 @@ void VerletList::Reference::take(const Particles& particles, const PeriodicBox& 
     lengths = box.lengths();
 }
 
-namespace {
-
-// The two largest of a set of displacements; merging two such pairs gives the pair of the union,
-// so the result does not depend on how the set was split over threads.
-struct TopTwo {
-    double first = 0.0;
-    double second = 0.0;
-    void add(double u) {
-        if (u > first) {
-            second = first;
-            first = u;
-        } else if (u > second) {
-            second = u;
-        }
-    }
-};
-
-}  // namespace
-
-bool VerletList::Reference::gaps_exceed(const Particles& particles, const PeriodicBox& box,
-                                        double skin, double max_radius, double margin,
-                                        int threads) const {
-    if (fractional.size() != particles.size()) return false;
+double VerletList::Reference::budget(const PeriodicBox& box, double skin, double max_radius,
+                                     double margin) const {
     const Vec3& len = box.lengths();
     const double s = std::min({len.x / lengths.x, len.y / lengths.y, len.z / lengths.z});
-    const double budget = s * skin - std::max(0.0, 1.0 - s) * 2.0 * max_radius - margin;
-    if (budget <= 0.0) return false;
-    const auto n = static_cast<long>(particles.size());
-    const Vec3* const position = particles.position.data();
-    const Vec3* const reference = fractional.data();
-    TopTwo top;
-#pragma omp parallel num_threads(threads) if (threads > 1)
-    {
-        TopTwo mine;
-#pragma omp for schedule(static) nowait
-        for (long i = 0; i < n; ++i) {
-            // Positions are not wrapped between builds, so the offset needs no minimum image.
-            const Vec3 moved = box.from_fractional(box.to_fractional(position[i]) - reference[i]);
-            const double u2 = norm2(moved);
-            if (u2 > mine.second * mine.second) mine.add(std::sqrt(u2));
-        }
-#pragma omp critical
-        {
-            top.add(mine.first);
-            top.add(mine.second);
-        }
+    return s * skin - std::max(0.0, 1.0 - s) * 2.0 * max_radius - margin;
+}
+
+bool VerletList::Reference::gaps_exceed(const Particles& particles, const PeriodicBox& box,
+                                        double skin, double max_radius, double margin) const {
+    if (fractional.size() != particles.size()) return false;
+    const double allowed = budget(box, skin, max_radius, margin);
+    if (allowed <= 0.0) return false;
+    LargestDisplacements top;
+    for (Index i = 0; i < particles.size(); ++i) {
+        const double u2 = displacement2(i, particles.position[i], box);
+        if (u2 > top.second * top.second) top.add(std::sqrt(u2));
     }
-    return top.first + top.second < budget;
+    return top.first + top.second < allowed;
 }
 
 void VerletList::rebuild(const Particles& particles, const PeriodicBox& box) {
@@ -71,10 +42,10 @@ void VerletList::rebuild(const Particles& particles, const PeriodicBox& box) {
 }
 
 bool VerletList::refresh(const Particles& particles, const PeriodicBox& box) {
-    if (inner_reference_.gaps_exceed(particles, box, inner_skin_, max_radius_, 0.0, threads_)) {
+    if (inner_reference_.gaps_exceed(particles, box, inner_skin_, max_radius_, 0.0)) {
         return true;
     }
-    if (!outer_reference_.gaps_exceed(particles, box, skin_, max_radius_, inner_skin_, threads_)) {
+    if (!outer_reference_.gaps_exceed(particles, box, skin_, max_radius_, inner_skin_)) {
         return false;
     }
     refilter(particles, box);

@@ -19,17 +19,46 @@
 
 namespace jamdem {
 
+/// The two largest of a set of displacements [m]. Merging two such pairs gives the pair of the
+/// union, so the result does not depend on how the set was split over threads.
+struct LargestDisplacements {
+    double first = 0.0;
+    double second = 0.0;
+    void add(double u) {
+        if (u > first) {
+            second = first;
+            first = u;
+        } else if (u > second) {
+            second = u;
+        }
+    }
+    void merge(const LargestDisplacements& other) {
+        add(other.first);
+        add(other.second);
+    }
+};
+
 class VerletList {
 public:
-    /// skin [m] > 0; threads for the displacement check (no effect on results).
-    explicit VerletList(double skin, int threads = 1)
-        : skin_(skin), inner_skin_(skin / kInnerSkinDivisor), threads_(threads) {}
+    /// skin [m] > 0.
+    explicit VerletList(double skin) : skin_(skin), inner_skin_(skin / kInnerSkinDivisor) {}
 
     /// Unconditional rebuild of both levels (after particles were added, removed or reordered).
     void rebuild(const Particles& particles, const PeriodicBox& box);
     /// Keeps pairs() complete, refiltering the inner list if needed. Returns false when only a
     /// rebuild() can: the caller must then call it before using pairs().
     [[nodiscard]] bool refresh(const Particles& particles, const PeriodicBox& box);
+
+    /// For a caller that visits every particle anyway (the fused MD step): the non-affine
+    /// displacement² of particle i, now at `position`, since the inner list was filtered, and
+    /// the bound that the two largest displacements must stay below for the inner list to be
+    /// complete in `box`. When they do not, refresh() decides between a refilter and a rebuild.
+    double inner_displacement2(Index i, const Vec3& position, const PeriodicBox& box) const {
+        return inner_reference_.displacement2(i, position, box);
+    }
+    double inner_budget(const PeriodicBox& box) const {
+        return inner_reference_.budget(box, inner_skin_, max_radius_, 0.0);
+    }
 
     /// The inner list, which the force loop reads: every pair in contact, and the outer pairs
     /// that were within the inner skin when it was filtered.
@@ -50,15 +79,22 @@ private:
         std::vector<Vec3> fractional;
         Vec3 lengths{};
         void take(const Particles& particles, const PeriodicBox& box);
+        // The least gap, less margin, that a pair at least `skin` apart at the build can have
+        // reached after the box changed from `lengths`, before any non-affine displacement.
+        double budget(const PeriodicBox& box, double skin, double max_radius, double margin) const;
+        // Non-affine displacement² of particle i since the build. Positions are not wrapped
+        // between builds, so the offset needs no minimum image.
+        double displacement2(Index i, const Vec3& position, const PeriodicBox& box) const {
+            return norm2(box.from_fractional(box.to_fractional(position) - fractional[i]));
+        }
         // Whether every gap that was ≥ skin when the reference was taken still exceeds margin.
         bool gaps_exceed(const Particles& particles, const PeriodicBox& box, double skin,
-                         double max_radius, double margin, int threads) const;
+                         double max_radius, double margin) const;
     };
     void refilter(const Particles& particles, const PeriodicBox& box);
 
     double skin_;
     double inner_skin_;
-    int threads_;
     HierarchicalGrid grid_;
     PairList outer_;
     PairList inner_;
