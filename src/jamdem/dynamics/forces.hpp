@@ -46,40 +46,58 @@ public:
           neighbors_(list.neighbors.data()), image_(list.image.data()),
           shift_(image_shifts(box)), force_(forces) {}
 
+    /// The pairs of particles [first, end). Members are copied to locals first: through the
+    /// team's shared data the compiler would otherwise reload them after every force store.
     template <PairMode kMode>
-    void particle(Index i, ForceTotals& totals) const {
+    void particles(Index first, Index end, ForceTotals& sums) const {
         constexpr bool kMeasure = kMode == PairMode::measure;
-        const Vec3 ri = position_[i];
-        const Vec3 vi = velocity_[i];
-        const double radius_i = radius_[i];
-        const Species si = species_[i];
-        Vec3 fi{};
-        for (Index k = offsets_[i]; k < offsets_[i + 1]; ++k) {
-            const Index j = neighbors_[k];
-            const Vec3 d = ri - position_[j] + shift_[image_[k]];
-            const double sum_radii = radius_i + radius_[j];
-            const double r2 = norm2(d);
-            if (r2 >= sum_radii * sum_radii) continue;
-            const double r = std::sqrt(r2);
-            const double inverse_r = 1.0 / r;
-            const double overlap = sum_radii - r;
-            const double rate = -dot(d, vi - velocity_[j]) * inverse_r - strain_rate_ * r;
-            const PairCoefficients& c = table_(si, species_[j]);
-            const double f = law_.force(c, overlap, rate);
-            if constexpr (kMeasure) {
-                totals.potential_energy += law_.energy(c, overlap);
-                totals.virial += f * r;
-                totals.force_sum += std::abs(f);
-                ++totals.contacts;
-                totals.max_relative_overlap = std::max(
-                    totals.max_relative_overlap, overlap / std::min(radius_i, radius_[j]));
-            } else {
-                const Vec3 fij = d * (f * inverse_r);
-                fi += fij;
-                force_[j] -= fij;
+        const Law law = law_;
+        const double strain_rate = strain_rate_;
+        const double drag = drag_;
+        const Vec3* const position = position_;
+        const Vec3* const velocity = velocity_;
+        const double* const radius = radius_;
+        const Species* const species = species_;
+        const Index* const offsets = offsets_;
+        const Index* const neighbors = neighbors_;
+        const std::uint8_t* const image = image_;
+        const std::array<Vec3, 27> shift = shift_;
+        Vec3* const force = force_;
+        ForceTotals totals;
+        for (Index i = first; i < end; ++i) {
+            const Vec3 ri = position[i];
+            const Vec3 vi = velocity[i];
+            const double radius_i = radius[i];
+            const Species si = species[i];
+            Vec3 fi{};
+            for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
+                const Index j = neighbors[k];
+                const Vec3 d = ri - position[j] + shift[image[k]];
+                const double sum_radii = radius_i + radius[j];
+                const double r2 = norm2(d);
+                if (r2 >= sum_radii * sum_radii) continue;
+                const double r = std::sqrt(r2);
+                const double inverse_r = 1.0 / r;
+                const double overlap = sum_radii - r;
+                const double rate = -dot(d, vi - velocity[j]) * inverse_r - strain_rate * r;
+                const PairCoefficients& c = table_(si, species[j]);
+                const double f = law.force(c, overlap, rate);
+                if constexpr (kMeasure) {
+                    totals.potential_energy += law.energy(c, overlap);
+                    totals.virial += f * r;
+                    totals.force_sum += std::abs(f);
+                    ++totals.contacts;
+                    totals.max_relative_overlap = std::max(
+                        totals.max_relative_overlap, overlap / std::min(radius_i, radius[j]));
+                } else {
+                    const Vec3 fij = d * (f * inverse_r);
+                    fi += fij;
+                    force[j] -= fij;
+                }
             }
+            if constexpr (!kMeasure) force[i] += fi - drag * vi;
         }
-        if constexpr (!kMeasure) force_[i] += fi - drag_ * vi;
+        if constexpr (kMeasure) sums = totals;
     }
 
     /// One thread's part of a force pass, after the forces were zeroed: its slabs in the
@@ -87,10 +105,8 @@ public:
     void forces(const ForceSchedule& schedule, const ForceSchedule::Share& share) const {
         ForceTotals unused;
         schedule.run(share, [&](int slab) {
-            const Index end = schedule.slab_start(slab + 1);
-            for (Index i = schedule.slab_start(slab); i < end; ++i) {
-                particle<PairMode::forces>(i, unused);
-            }
+            particles<PairMode::forces>(schedule.slab_start(slab), schedule.slab_start(slab + 1),
+                                        unused);
         });
     }
 
@@ -142,9 +158,8 @@ inline ForceTotals measure_contacts(const ContactModel& model, const PeriodicBox
         [&](const auto& law) {
             const PairKernel kernel(law, model.table, box, strain_rate, 0.0, list, p, nullptr);
             ForceTotals totals;
-            for (Index i = 0; i + 1 < list.offsets.size(); ++i) {
-                kernel.template particle<PairMode::measure>(i, totals);
-            }
+            kernel.template particles<PairMode::measure>(
+                0, static_cast<Index>(list.offsets.size() - 1), totals);
             return totals;
         },
         model.law);

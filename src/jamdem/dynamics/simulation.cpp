@@ -53,12 +53,37 @@ void Simulation::evaluate_forces(double strain_rate) {
                    schedule_);
 }
 
+// One thread's particles at the start of a step: half kick, drift, affine scaling (by exactly 1
+// at rest), forces cleared for the pass. Returns their two largest moves since the inner list.
+LargestDisplacements Simulation::kick_and_drift(Index first, Index end, double dt, double scale) {
+    Vec3* const velocity = particles_.velocity.data();
+    Vec3* const position = particles_.position.data();
+    Vec3* const force = particles_.force.data();
+    const double* const inv_mass = particles_.inv_mass.data();
+    const double half = 0.5 * dt;
+    LargestDisplacements moved;
+    for (Index i = first; i < end; ++i) {
+        velocity[i] += force[i] * (half * inv_mass[i]);
+        position[i] = (position[i] + velocity[i] * dt) * scale;
+        force[i] = {};
+        const double u2 = neighbors_.inner_displacement2(i, position[i], box_);
+        if (u2 > moved.second * moved.second) moved.add(std::sqrt(u2));
+    }
+    return moved;
+}
+
+void Simulation::kick(Index first, Index end, double dt) {
+    Vec3* const velocity = particles_.velocity.data();
+    const Vec3* const force = particles_.force.data();
+    const double* const inv_mass = particles_.inv_mass.data();
+    const double half = 0.5 * dt;
+    for (Index i = first; i < end; ++i) velocity[i] += force[i] * (half * inv_mass[i]);
+}
+
 void Simulation::step(double strain_rate) {
     const double dt = params_.time_step;
-    const double half = 0.5 * dt;
-    const bool affine = strain_rate != 0.0;
     const double scale = std::exp(strain_rate * dt);
-    if (affine) box_.set_lengths(box_.lengths() * scale);
+    box_.set_lengths(box_.lengths() * scale);
     schedule_.begin_pass();
     // Taken before the team starts: a refilter in it changes the reference.
     const double budget = neighbors_.inner_budget(box_);
@@ -72,23 +97,9 @@ void Simulation::step(double strain_rate) {
                 const int thread = omp_get_thread_num();
                 const int team = omp_get_num_threads();
                 ForceSchedule::Share share = schedule_.share(thread, team);
-                {
-                    Vec3* const velocity = particles_.velocity.data();
-                    Vec3* const position = particles_.position.data();
-                    Vec3* const force = particles_.force.data();
-                    const double* const inv_mass = particles_.inv_mass.data();
-                    LargestDisplacements mine;
-                    const Index end = schedule_.slab_start(share.last);
-                    for (Index i = schedule_.slab_start(share.first); i < end; ++i) {
-                        velocity[i] += force[i] * (half * inv_mass[i]);
-                        position[i] += velocity[i] * dt;
-                        if (affine) position[i] *= scale;
-                        force[i] = {};
-                        const double u2 = neighbors_.inner_displacement2(i, position[i], box_);
-                        if (u2 > mine.second * mine.second) mine.add(std::sqrt(u2));
-                    }
-                    moved_[static_cast<std::size_t>(thread)] = mine;
-                }
+                moved_[static_cast<std::size_t>(thread)] =
+                    kick_and_drift(schedule_.slab_start(share.first),
+                                   schedule_.slab_start(share.last), dt, scale);
 #pragma omp barrier
                 LargestDisplacements moved;
                 for (int t = 0; t < team; ++t) moved.merge(moved_[static_cast<std::size_t>(t)]);
@@ -101,13 +112,7 @@ void Simulation::step(double strain_rate) {
                                         neighbors_.pairs(), particles_, particles_.force.data());
                 kernel.forces(schedule_, share);
                 schedule_.wait_for_borders(share);
-                Vec3* const velocity = particles_.velocity.data();
-                const Vec3* const force = particles_.force.data();
-                const double* const inv_mass = particles_.inv_mass.data();
-                const Index end = schedule_.slab_start(share.last);
-                for (Index i = schedule_.slab_start(share.first); i < end; ++i) {
-                    velocity[i] += force[i] * (half * inv_mass[i]);
-                }
+                kick(schedule_.slab_start(share.first), schedule_.slab_start(share.last), dt);
             }
         },
         model_.law);

@@ -102,6 +102,8 @@ public:
 
 private:
     void evaluate_forces(double strain_rate);
+    LargestDisplacements kick_and_drift(Index first, Index end, double dt, double scale);
+    void kick(Index first, Index end, double dt);
 
     Particles particles_;
     PeriodicBox box_;
