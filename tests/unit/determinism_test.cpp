@@ -54,6 +54,24 @@ TEST(Determinism, ThreadCountDoesNotChangeABit) {
     }
 }
 
+// FIRE takes its sums (power, |v|², |F|²) per slab, then over the slabs in order. A jammed
+// packing (an affine jump to φ = 0.72), minimised for 1500 steps with several list refreshes.
+TEST(Determinism, MinimisationThreadCountDoesNotChangeABit) {
+    auto minimised = [](int threads) {
+        Simulation sim = compressed(9, threads, 6000, 0);
+        sim.deform(std::cbrt(sim.packing_fraction() / 0.72));
+        MinimizeSettings settings;
+        settings.max_steps = 1500;
+        EXPECT_EQ(sim.minimize(settings).steps, 1500u);
+        EXPECT_GT(sim.neighbors().refilter_count() + sim.neighbors().rebuild_count(), 2u);
+        return sim.particles().position;
+    };
+    const std::vector<Vec3> one = minimised(1);
+    for (int threads : {2, 3}) {
+        EXPECT_TRUE(bit_identical(one, minimised(threads))) << threads << " threads";
+    }
+}
+
 // OpenMP grants one thread inside another parallel region (nesting is off): the schedule then
 // runs every slab on that thread, in the same order, and the trajectory keeps every bit.
 TEST(Determinism, AGrantedTeamSmallerThanAskedDoesNotChangeABit) {
