@@ -54,12 +54,9 @@ MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
     double alpha = kAlphaStart;
     std::uint64_t positive = 0;
 
-    auto elastic_forces = [&] {
-        compute_forces(elastic, box_, 0.0, 0.0, neighbors_.pairs(), particles_, schedule_);
-    };
     for (auto& v : particles_.velocity) v = {};
     strain_rate_ = 0.0;
-    elastic_forces();
+    compute_forces(elastic, box_, 0.0, 0.0, neighbors_.pairs(), particles_, schedule_);
 
     // Sums over particles are taken per slab, then over the slabs in order, so that they do
     // not depend on the thread count (each thread fills the entries of its own slabs).

@@ -74,7 +74,8 @@ public:
     /// Minimises the elastic energy at fixed box by FIRE 2.0 (Bitzek et al. 2006; Guénolé et
     /// al. 2020, semi-implicit Euler): the dashpots and the drag are ignored, and each particle's
     /// inertia is m (R_max/R), so that a large sphere touching many small ones relaxes at the
-    /// same pace as they do. Ends at rest; steps count in step_count().
+    /// same pace as they do. Ends at rest; steps count in step_count(). Threads as in step():
+    /// one team per FIRE step, its sums taken per slab, so results do not depend on them.
     MinimizeResult minimize(const MinimizeSettings& settings);
 
     const Particles& particles() const { return particles_; }
