@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <omp.h>
-
 #include "jamdem/dynamics/simulation.hpp"
 
 namespace jamdem {
@@ -90,100 +88,85 @@ MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
         // same sums; thread 0 stores them.
         double next_dt = dt, next_alpha = alpha;
         std::uint64_t next_positive = positive;
-        std::visit(
-            [&](const auto& law) {
-#pragma omp parallel num_threads(params_.threads) if (params_.threads > 1)
-                {
-                    const int thread = omp_get_thread_num();
-                    const int team = omp_get_num_threads();
-                    ForceSchedule::Share share = schedule_.share(thread, team);
-                    Vec3* const position = particles_.position.data();
-                    Vec3* const velocity = particles_.velocity.data();
-                    Vec3* const force = particles_.force.data();
-                    auto own_slabs = [&](auto&& per_slab) {
-                        for (int s = share.first; s < share.last; ++s) {
-                            per_slab(static_cast<std::size_t>(s), schedule_.slab_start(s),
-                                     schedule_.slab_start(s + 1));
-                        }
-                    };
-                    auto total = [](const std::vector<double>& by_slab) {
-                        double sum = 0.0;
-                        for (double x : by_slab) sum += x;
-                        return sum;
-                    };
-                    own_slabs([&](std::size_t s, Index first, Index end) {
-                        double p = 0.0;
-                        for (Index i = first; i < end; ++i) p += dot(force[i], velocity[i]);
-                        power_by_slab[s] = p;
-                    });
-#pragma omp barrier
-                    double step_dt = dt, step_alpha = alpha;
-                    std::uint64_t step_positive = positive;
-                    const bool uphill = !(total(power_by_slab) > 0.0);
-                    if (!uphill) {
-                        if (++step_positive > kDelay) {
-                            step_dt = std::min(step_dt * kIncrease, dt_max);
-                            step_alpha *= kAlphaShrink;
-                        }
-                    } else {
-                        step_positive = 0;
-                        if (result.steps >= kDelay) {
-                            step_dt = std::max(step_dt * kDecrease, dt_min);
-                            step_alpha = kAlphaStart;
-                        }
-                    }
-                    own_slabs([&](std::size_t s, Index first, Index end) {
-                        double v2 = 0.0, f2 = 0.0;
-                        for (Index i = first; i < end; ++i) {
-                            if (uphill) {  // step back half a step and stop
-                                position[i] -= velocity[i] * (0.5 * step_dt);
-                                velocity[i] = {};
-                            }
-                            velocity[i] += force[i] * (step_dt * inverse_inertia[i]);
-                            v2 += norm2(velocity[i]);
-                            f2 += norm2(force[i]);
-                        }
-                        v2_by_slab[s] = v2;
-                        f2_by_slab[s] = f2;
-                    });
-#pragma omp barrier
-                    // Steer the velocity towards the force: v ← (1 − α) v + α |v| F̂.
-                    const double v2 = total(v2_by_slab), f2 = total(f2_by_slab);
-                    const double steer = f2 > 0.0 ? step_alpha * std::sqrt(v2 / f2) : 0.0;
-                    LargestDisplacements mine;
-                    own_slabs([&](std::size_t, Index first, Index end) {
-                        for (Index i = first; i < end; ++i) {
-                            velocity[i] = velocity[i] * (1.0 - step_alpha) + force[i] * steer;
-                            position[i] += velocity[i] * step_dt;
-                            force[i] = {};
-                            const double u2 = neighbors_.inner_displacement2(i, position[i], box_);
-                            if (u2 > mine.second * mine.second) mine.add(std::sqrt(u2));
-                        }
-                    });
-                    moved_[static_cast<std::size_t>(thread)] = mine;
-#pragma omp barrier
-                    LargestDisplacements moved;
-                    for (int t = 0; t < team; ++t) moved.merge(moved_[static_cast<std::size_t>(t)]);
-                    if (moved.first + moved.second >= budget) {  // the same answer on every thread
-#pragma omp single
-                        if (!neighbors_.refresh(particles_, box_)) {
-                            rebuild_neighbors();
-                            set_inertia();
-                        }
-                        share = schedule_.share(thread, team);
-                    }
-                    const PairKernel kernel(law, elastic.table, box_, 0.0, 0.0,
-                                            neighbors_.pairs(), particles_,
-                                            particles_.force.data());
-                    kernel.forces(schedule_, share);
-                    if (thread == 0) {
-                        next_dt = step_dt;
-                        next_alpha = step_alpha;
-                        next_positive = step_positive;
-                    }
+        const std::size_t rebuilds = neighbors_.rebuild_count();
+        run_team(elastic, params_.threads, [&](const auto& law, int thread, int team) {
+            const ForceSchedule::Share mine = schedule_.share(thread, team);
+            Vec3* const position = particles_.position.data();
+            Vec3* const velocity = particles_.velocity.data();
+            Vec3* const force = particles_.force.data();
+            auto own_slabs = [&](auto&& per_slab) {
+                for (int s = mine.first; s < mine.last; ++s) {
+                    per_slab(static_cast<std::size_t>(s), schedule_.slab_start(s),
+                             schedule_.slab_start(s + 1));
                 }
-            },
-            elastic.law);
+            };
+            auto total = [](const std::vector<double>& by_slab) {
+                double sum = 0.0;
+                for (double x : by_slab) sum += x;
+                return sum;
+            };
+            own_slabs([&](std::size_t s, Index first, Index end) {
+                double p = 0.0;
+                for (Index i = first; i < end; ++i) p += dot(force[i], velocity[i]);
+                power_by_slab[s] = p;
+            });
+#pragma omp barrier
+            double step_dt = dt, step_alpha = alpha;
+            std::uint64_t step_positive = positive;
+            const bool uphill = !(total(power_by_slab) > 0.0);
+            if (!uphill) {
+                if (++step_positive > kDelay) {
+                    step_dt = std::min(step_dt * kIncrease, dt_max);
+                    step_alpha *= kAlphaShrink;
+                }
+            } else {
+                step_positive = 0;
+                if (result.steps >= kDelay) {
+                    step_dt = std::max(step_dt * kDecrease, dt_min);
+                    step_alpha = kAlphaStart;
+                }
+            }
+            own_slabs([&](std::size_t s, Index first, Index end) {
+                double v2 = 0.0, f2 = 0.0;
+                for (Index i = first; i < end; ++i) {
+                    if (uphill) {  // step back half a step and stop
+                        position[i] -= velocity[i] * (0.5 * step_dt);
+                        velocity[i] = {};
+                    }
+                    velocity[i] += force[i] * (step_dt * inverse_inertia[i]);
+                    v2 += norm2(velocity[i]);
+                    f2 += norm2(force[i]);
+                }
+                v2_by_slab[s] = v2;
+                f2_by_slab[s] = f2;
+            });
+#pragma omp barrier
+            // Steer the velocity towards the force: v ← (1 − α) v + α |v| F̂.
+            const double v2 = total(v2_by_slab), f2 = total(f2_by_slab);
+            const double steer = f2 > 0.0 ? step_alpha * std::sqrt(v2 / f2) : 0.0;
+            LargestDisplacements moved;
+            own_slabs([&](std::size_t, Index first, Index end) {
+                for (Index i = first; i < end; ++i) {
+                    velocity[i] = velocity[i] * (1.0 - step_alpha) + force[i] * steer;
+                    position[i] += velocity[i] * step_dt;
+                    force[i] = {};
+                    const double u2 = neighbors_.inner_displacement2(i, position[i], box_);
+                    if (u2 > moved.second * moved.second) moved.add(std::sqrt(u2));
+                }
+            });
+            moved_[static_cast<std::size_t>(thread)] = moved;
+#pragma omp barrier
+            const ForceSchedule::Share share = check_list_in_team(thread, team, budget);
+            const PairKernel kernel(law, elastic.table, box_, 0.0, 0.0, neighbors_.pairs(),
+                                    particles_, particles_.force.data());
+            kernel.forces(schedule_, share);
+            if (thread == 0) {
+                next_dt = step_dt;
+                next_alpha = step_alpha;
+                next_positive = step_positive;
+            }
+        });
+        if (neighbors_.rebuild_count() != rebuilds) set_inertia();  // a rebuild re-sorts
         dt = next_dt;
         alpha = next_alpha;
         positive = next_positive;

@@ -126,28 +126,35 @@ private:
     Vec3* force_;
 };
 
+/// Runs body(law, thread, team) on each thread of one OpenMP team of `threads` (with one thread
+/// no team is started), the contact law of `model` resolved once outside it. OpenMP may grant
+/// fewer threads than asked (ForceSchedule::share handles that).
+template <class Body>
+void run_team(const ContactModel& model, int threads, Body&& body) {
+    std::visit(
+        [&](const auto& law) {
+#pragma omp parallel num_threads(threads) if (threads > 1)
+            body(law, omp_get_thread_num(), omp_get_num_threads());
+        },
+        model.law);
+}
+
 /// Forces for the integrator: F_i = Σ_j contact forces − γ_b v_i, on the schedule's threads.
 inline void compute_forces(const ContactModel& model, const PeriodicBox& box, double strain_rate,
                            double drag, const PairList& list, Particles& p,
                            ForceSchedule& schedule) {
     schedule.begin_pass();
     Vec3* const force = p.force.data();
-    std::visit(
-        [&](const auto& law) {
-            const PairKernel kernel(law, model.table, box, strain_rate, drag, list, p, force);
-#pragma omp parallel num_threads(schedule.threads()) if (schedule.threads() > 1)
-            {
-                const ForceSchedule::Share share =
-                    schedule.share(omp_get_thread_num(), omp_get_num_threads());
-                for (Index i = schedule.slab_start(share.first);
-                     i < schedule.slab_start(share.last); ++i) {
-                    force[i] = {};
-                }
+    run_team(model, schedule.threads(), [&](const auto& law, int thread, int team) {
+        const PairKernel kernel(law, model.table, box, strain_rate, drag, list, p, force);
+        const ForceSchedule::Share share = schedule.share(thread, team);
+        for (Index i = schedule.slab_start(share.first); i < schedule.slab_start(share.last);
+             ++i) {
+            force[i] = {};
+        }
 #pragma omp barrier
-                kernel.forces(schedule, share);
-            }
-        },
-        model.law);
+        kernel.forces(schedule, share);
+    });
 }
 
 /// Contact totals of a state; reads the particles only.

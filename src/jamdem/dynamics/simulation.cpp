@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <omp.h>
-
 #include "jamdem/neighbor/spatial_order.hpp"
 
 namespace jamdem {
@@ -80,6 +78,16 @@ void Simulation::kick(Index first, Index end, double dt) {
     for (Index i = first; i < end; ++i) velocity[i] += force[i] * (half * inv_mass[i]);
 }
 
+ForceSchedule::Share Simulation::check_list_in_team(int thread, int team, double budget) {
+    LargestDisplacements moved;
+    for (int t = 0; t < team; ++t) moved.merge(moved_[static_cast<std::size_t>(t)]);
+    if (moved.first + moved.second >= budget) {  // the same answer on every thread
+#pragma omp single
+        if (!neighbors_.refresh(particles_, box_)) rebuild_neighbors();
+    }
+    return schedule_.share(thread, team);  // a rebuild re-sorts the particles
+}
+
 void Simulation::step(double strain_rate) {
     const double dt = params_.time_step;
     const double scale = std::exp(strain_rate * dt);
@@ -90,32 +98,18 @@ void Simulation::step(double strain_rate) {
     // One team for the whole step: each thread kicks, drifts and clears the forces of the
     // particles of its own slabs, the list check is the only barrier, and the force pass
     // synchronises through the schedule's slab flags alone (dynamics/force_schedule.hpp).
-    std::visit(
-        [&](const auto& law) {
-#pragma omp parallel num_threads(params_.threads) if (params_.threads > 1)
-            {
-                const int thread = omp_get_thread_num();
-                const int team = omp_get_num_threads();
-                ForceSchedule::Share share = schedule_.share(thread, team);
-                moved_[static_cast<std::size_t>(thread)] =
-                    kick_and_drift(schedule_.slab_start(share.first),
-                                   schedule_.slab_start(share.last), dt, scale);
+    run_team(model_, params_.threads, [&](const auto& law, int thread, int team) {
+        const ForceSchedule::Share mine = schedule_.share(thread, team);
+        moved_[static_cast<std::size_t>(thread)] = kick_and_drift(
+            schedule_.slab_start(mine.first), schedule_.slab_start(mine.last), dt, scale);
 #pragma omp barrier
-                LargestDisplacements moved;
-                for (int t = 0; t < team; ++t) moved.merge(moved_[static_cast<std::size_t>(t)]);
-                if (moved.first + moved.second >= budget) {  // the same answer on every thread
-#pragma omp single
-                    if (!neighbors_.refresh(particles_, box_)) rebuild_neighbors();
-                    share = schedule_.share(thread, team);  // a rebuild re-sorts the particles
-                }
-                const PairKernel kernel(law, model_.table, box_, strain_rate, params_.drag,
-                                        neighbors_.pairs(), particles_, particles_.force.data());
-                kernel.forces(schedule_, share);
-                schedule_.wait_for_borders(share);
-                kick(schedule_.slab_start(share.first), schedule_.slab_start(share.last), dt);
-            }
-        },
-        model_.law);
+        const ForceSchedule::Share share = check_list_in_team(thread, team, budget);
+        const PairKernel kernel(law, model_.table, box_, strain_rate, params_.drag,
+                                neighbors_.pairs(), particles_, particles_.force.data());
+        kernel.forces(schedule_, share);
+        schedule_.wait_for_borders(share);
+        kick(schedule_.slab_start(share.first), schedule_.slab_start(share.last), dt);
+    });
     strain_rate_ = strain_rate;
     ++step_count_;
 }

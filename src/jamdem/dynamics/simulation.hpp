@@ -105,6 +105,10 @@ private:
     void evaluate_forces(double strain_rate);
     LargestDisplacements kick_and_drift(Index first, Index end, double dt, double scale);
     void kick(Index first, Index end, double dt);
+    // Inside a team, after every thread stored its two largest displacements in moved_ and a
+    // barrier: refilters or rebuilds the list on one thread if `budget` is spent; returns the
+    // thread's share of the (possibly new) slabs.
+    ForceSchedule::Share check_list_in_team(int thread, int team, double budget);
 
     Particles particles_;
     PeriodicBox box_;
