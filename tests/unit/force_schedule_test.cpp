@@ -34,7 +34,8 @@ TEST(ForceSchedule, SharesAreContiguousAndBalancedByPairs) {
             EXPECT_EQ(share.first, next) << threads << " threads";
             next = share.last;
             // Each slab costs about 10 particles + 30 pairs: a share is within a slab of 1/T.
-            const Index particles = schedule.slab_start(share.last) - schedule.slab_start(share.first);
+            const Index particles =
+                schedule.slab_start(share.last) - schedule.slab_start(share.first);
             EXPECT_NEAR(static_cast<double>(particles), 200.0 / threads, 10.0) << threads;
         }
         EXPECT_EQ(next, 20);
@@ -62,12 +63,14 @@ TEST(ForceSchedule, SlabsThatShareForcesRunInClassOrderOnAnyTeam) {
         for (int pass = 0; pass < 20; ++pass) {
             std::atomic<int> clock{0};
             std::vector<int> started(20, -1), finished(20, -1);
+            std::vector<std::atomic<int>> runs(20);
             schedule.begin_pass();
 #pragma omp parallel num_threads(threads)
             {
                 const ForceSchedule::Share share =
                     schedule.share(omp_get_thread_num(), omp_get_num_threads());
                 schedule.run(share, [&](int s) {
+                    ++runs[s];
                     started[s] = clock++;
                     volatile double work = 0.0;  // uneven slab times shuffle the interleaving
                     for (int k = 0; k < 1000 * (s % 3 + (pass + s) % 4); ++k) work = work + k;
@@ -75,7 +78,7 @@ TEST(ForceSchedule, SlabsThatShareForcesRunInClassOrderOnAnyTeam) {
                 });
             }
             for (int s = 0; s < 20; ++s) {
-                ASSERT_GE(finished[s], 0) << "slab " << s << " never ran";
+                ASSERT_EQ(runs[s].load(), 1) << "slab " << s;
                 for (int d = 1; d <= 4; ++d) {
                     const int other = (s + d) % 20;
                     const int before = s % 5 < other % 5 ? s : other;

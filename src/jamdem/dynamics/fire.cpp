@@ -154,9 +154,7 @@ MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
                     if (u2 > moved.second * moved.second) moved.add(std::sqrt(u2));
                 }
             });
-            moved_[static_cast<std::size_t>(thread)] = moved;
-#pragma omp barrier
-            const ForceSchedule::Share share = check_list_in_team(thread, team, budget);
+            const ForceSchedule::Share share = check_list_in_team(thread, team, moved, budget);
             const PairKernel kernel(law, elastic.table, box_, 0.0, 0.0, neighbors_.pairs(),
                                     particles_, particles_.force.data());
             kernel.forces(schedule_, share);

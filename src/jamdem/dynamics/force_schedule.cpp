@@ -11,7 +11,9 @@ void ForceSchedule::set(std::vector<Index> slab_starts, int classes, const PairL
     reach_ = (classes - 1) / 2;
     threads_ = threads;
     const int slabs = slab_count();
-    if (static_cast<int>(done_.size()) != slabs) done_ = std::vector<Flag>(static_cast<std::size_t>(slabs));
+    if (static_cast<int>(done_.size()) != slabs) {
+        done_ = std::vector<Flag>(static_cast<std::size_t>(slabs));
+    }
     // Contiguous runs of about equal work: a slab costs its particles plus its listed pairs.
     auto cost_before = [&](int slab) {
         const Index first = slab_starts_[static_cast<std::size_t>(slab)];

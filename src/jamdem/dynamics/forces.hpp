@@ -46,10 +46,11 @@ public:
           neighbors_(list.neighbors.data()), image_(list.image.data()),
           shift_(image_shifts(box)), force_(forces) {}
 
-    /// The pairs of particles [first, end). Members are copied to locals first: through the
-    /// team's shared data the compiler would otherwise reload them after every force store.
+    /// The pairs of particles [first, end); the totals in PairMode::measure (empty otherwise).
+    /// Members are copied to locals first: through the team's shared data the compiler would
+    /// otherwise reload them after every force store.
     template <PairMode kMode>
-    void particles(Index first, Index end, ForceTotals& sums) const {
+    ForceTotals particles(Index first, Index end) const {
         constexpr bool kMeasure = kMode == PairMode::measure;
         const Law law = law_;
         const double strain_rate = strain_rate_;
@@ -97,16 +98,14 @@ public:
             }
             if constexpr (!kMeasure) force[i] += fi - drag * vi;
         }
-        if constexpr (kMeasure) sums = totals;
+        return totals;
     }
 
     /// One thread's part of a force pass, after the forces were zeroed: its slabs in the
     /// schedule's order (dynamics/force_schedule.hpp).
     void forces(const ForceSchedule& schedule, const ForceSchedule::Share& share) const {
-        ForceTotals unused;
         schedule.run(share, [&](int slab) {
-            particles<PairMode::forces>(schedule.slab_start(slab), schedule.slab_start(slab + 1),
-                                        unused);
+            particles<PairMode::forces>(schedule.slab_start(slab), schedule.slab_start(slab + 1));
         });
     }
 
@@ -164,10 +163,8 @@ inline ForceTotals measure_contacts(const ContactModel& model, const PeriodicBox
     return std::visit(
         [&](const auto& law) {
             const PairKernel kernel(law, model.table, box, strain_rate, 0.0, list, p, nullptr);
-            ForceTotals totals;
-            kernel.template particles<PairMode::measure>(
-                0, static_cast<Index>(list.offsets.size() - 1), totals);
-            return totals;
+            return kernel.template particles<PairMode::measure>(
+                0, static_cast<Index>(list.offsets.size() - 1));
         },
         model.law);
 }

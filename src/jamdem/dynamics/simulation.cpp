@@ -78,7 +78,11 @@ void Simulation::kick(Index first, Index end, double dt) {
     for (Index i = first; i < end; ++i) velocity[i] += force[i] * (half * inv_mass[i]);
 }
 
-ForceSchedule::Share Simulation::check_list_in_team(int thread, int team, double budget) {
+ForceSchedule::Share Simulation::check_list_in_team(int thread, int team,
+                                                    const LargestDisplacements& mine,
+                                                    double budget) {
+    moved_[static_cast<std::size_t>(thread)] = mine;
+#pragma omp barrier
     LargestDisplacements moved;
     for (int t = 0; t < team; ++t) moved.merge(moved_[static_cast<std::size_t>(t)]);
     if (moved.first + moved.second >= budget) {  // the same answer on every thread
@@ -100,10 +104,9 @@ void Simulation::step(double strain_rate) {
     // synchronises through the schedule's slab flags alone (dynamics/force_schedule.hpp).
     run_team(model_, params_.threads, [&](const auto& law, int thread, int team) {
         const ForceSchedule::Share mine = schedule_.share(thread, team);
-        moved_[static_cast<std::size_t>(thread)] = kick_and_drift(
+        const LargestDisplacements moved = kick_and_drift(
             schedule_.slab_start(mine.first), schedule_.slab_start(mine.last), dt, scale);
-#pragma omp barrier
-        const ForceSchedule::Share share = check_list_in_team(thread, team, budget);
+        const ForceSchedule::Share share = check_list_in_team(thread, team, moved, budget);
         const PairKernel kernel(law, model_.table, box_, strain_rate, params_.drag,
                                 neighbors_.pairs(), particles_, particles_.force.data());
         kernel.forces(schedule_, share);

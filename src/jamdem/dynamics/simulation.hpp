@@ -105,10 +105,11 @@ private:
     void evaluate_forces(double strain_rate);
     LargestDisplacements kick_and_drift(Index first, Index end, double dt, double scale);
     void kick(Index first, Index end, double dt);
-    // Inside a team, after every thread stored its two largest displacements in moved_ and a
-    // barrier: refilters or rebuilds the list on one thread if `budget` is spent; returns the
-    // thread's share of the (possibly new) slabs.
-    ForceSchedule::Share check_list_in_team(int thread, int team, double budget);
+    // Called by every thread of a team with the two largest displacements of its particles:
+    // one barrier, then a refilter or rebuild on one thread if the merged two spend `budget`.
+    // Returns the thread's share of the (possibly new) slabs.
+    ForceSchedule::Share check_list_in_team(int thread, int team,
+                                            const LargestDisplacements& mine, double budget);
 
     Particles particles_;
     PeriodicBox box_;
@@ -116,7 +117,7 @@ private:
     SimulationParams params_;
     VerletList neighbors_;
     ForceSchedule schedule_;  // slabs of the spatial order, set at every list rebuild
-    std::vector<LargestDisplacements> moved_;  // per thread, in step()
+    std::vector<LargestDisplacements> moved_;  // per thread, for check_list_in_team()
     double solid_volume_ = 0.0;
     std::uint64_t step_count_ = 0;
     double strain_rate_ = 0.0;  // of the last step

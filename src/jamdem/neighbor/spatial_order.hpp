@@ -4,8 +4,9 @@
 /// close in memory, so the pair loop's reads of partner data hit the cache. The z layers of
 /// cells are grouped into slabs of consecutive indices, each at least reach/m thick, so that a
 /// listed pair joins particles at most m slabs apart: dynamics/force_schedule.hpp orders the
-/// force loop's slabs by it, class (s mod 2m + 1) by class. m is chosen from the box alone (never from a thread
-/// count) to give each of the 2m + 1 classes as many slabs as the box allows.
+/// force loop's slabs by it, class (s mod 2m + 1) by class. m is chosen from the box alone
+/// (never from a thread count) to give each of the 2m + 1 classes as many slabs as the box
+/// allows.
 #include <vector>
 
 #include "jamdem/state/box.hpp"
