@@ -9,8 +9,11 @@
 // quasistatic jumps with a short FIRE minimisation after each).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <vector>
 
 #include "jamdem/contact/regime.hpp"
 #include "jamdem/dynamics/simulation.hpp"
@@ -127,6 +130,38 @@ void peer_scaling(benchmark::State& state, char name, double size_ratio) {
     measure_steps(state, sim, 0.0);
 }
 
+// Arguments: tiles per axis. The speedup of two threads over one, measured so that it holds on
+// a host whose speed drifts by tens of percent within minutes (a shared VM): a one-thread and a
+// two-thread copy of the packing take turns, kBlock steps each per iteration, and the counter is
+// the ratio of their median block times. They follow the same trajectory bit for bit.
+void thread_speedup(benchmark::State& state, char name, double size_ratio) {
+    constexpr int kBlock = 200;
+    const int tiles = static_cast<int>(state.range(0));
+    Simulation one = peer_case(name, size_ratio, 1, tiles);
+    Simulation two = peer_case(name, size_ratio, 2, tiles);
+    one.run(200);
+    two.run(200);
+    auto seconds = [](Simulation& sim) {
+        const auto start = std::chrono::steady_clock::now();
+        sim.run(kBlock);
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    std::vector<double> t1, t2;
+    for (auto _ : state) {
+        t1.push_back(seconds(one));
+        t2.push_back(seconds(two));
+    }
+    auto median = [](std::vector<double> t) {
+        std::nth_element(t.begin(), t.begin() + t.size() / 2, t.end());
+        return t[t.size() / 2];
+    };
+    state.counters["ms_1_thread"] = 1e3 * median(t1) / kBlock;
+    state.counters["ms_2_threads"] = 1e3 * median(t2) / kBlock;
+    state.counters["speedup"] = median(t1) / median(t2);
+    state.counters["same_positions"] =
+        position_hash(one.particles(), one.box()) == position_hash(two.particles(), two.box());
+}
+
 // Argument: δ in thousandths.
 void delta_scaling(benchmark::State& state) {
     const double size_ratio = static_cast<double>(state.range(0)) / 1000.0;
@@ -148,6 +183,7 @@ BENCHMARK_CAPTURE(peer_benchmark, a_deform, 'a', 0.15, -10.0)->MinTime(3.0)->Uni
 
 using jamdem::peer_scaling;
 using jamdem::delta_scaling;
+using jamdem::thread_speedup;
 
 // Threads × N on the peer packings (c) δ = 1 and (a) δ = 0.15, tiled k³ times.
 BENCHMARK_CAPTURE(peer_scaling, c, 'c', 1.0)
@@ -156,6 +192,10 @@ BENCHMARK_CAPTURE(peer_scaling, c, 'c', 1.0)
 BENCHMARK_CAPTURE(peer_scaling, a, 'a', 0.15)
     ->ArgsProduct({{1, 2}, {1, 2, 3}})->ArgNames({"threads", "tiles"})
     ->MinTime(2.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(thread_speedup, c, 'c', 1.0)->Arg(1)->Arg(2)->ArgName("tiles")
+    ->MinTime(4.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(thread_speedup, a, 'a', 0.15)->Arg(1)->Arg(2)->ArgName("tiles")
+    ->MinTime(4.0)->Unit(benchmark::kMillisecond);
 // Per-particle cost against δ at N = 6000, X_S = 0.3, one thread.
 BENCHMARK(delta_scaling)->Arg(1000)->Arg(500)->Arg(300)->Arg(200)->Arg(150)->Arg(100)
     ->ArgName("delta_milli")->MinTime(2.0)->Unit(benchmark::kMillisecond);

@@ -53,14 +53,52 @@ TEST(ForceSchedule, ATeamSmallerThanPlannedRunsEverySlabOnItsFirstThread) {
     EXPECT_EQ(second.first, second.last);
 }
 
+// Work that takes `factor` times longer on a slow thread, as on a host whose cores run at
+// different speeds.
+void slab_work(int slab, double factor) {
+    volatile double work = 0.0;
+    for (int k = 0; k < static_cast<int>(2000 * factor) * (slab % 3 + 1); ++k) work = work + k;
+}
+
+int slabs_of(const ForceSchedule& schedule, int thread, int team) {
+    const ForceSchedule::Share share = schedule.share(thread, team);
+    return share.last - share.first;
+}
+
+TEST(ForceSchedule, RunsMoveToTheFasterThread) {
+    const TwentySlabs t;
+    ForceSchedule schedule;
+    schedule.set(t.starts, 5, t.list, 2);
+    ASSERT_EQ(slabs_of(schedule, 0, 2), 10);
+    for (int pass = 0; pass < 6 * ForceSchedule::kPassesPerBalance; ++pass) {
+        schedule.begin_pass();
+#pragma omp parallel num_threads(2)
+        {
+            const int thread = omp_get_thread_num();
+            const ForceSchedule::Share share = schedule.share(thread, omp_get_num_threads());
+            schedule.run(share, [&](int s) { slab_work(s, thread == 1 ? 3.0 : 1.0); });
+        }
+    }
+    // Thread 1 takes three times longer per slab: balanced, thread 0 does three quarters.
+    EXPECT_GE(slabs_of(schedule, 0, 2), 13);
+    EXPECT_EQ(slabs_of(schedule, 0, 2) + slabs_of(schedule, 1, 2), 20);
+    // A list rebuild keeps what the schedule learnt of the threads' speeds.
+    const int learnt = slabs_of(schedule, 0, 2);
+    schedule.set(t.starts, 5, t.list, 2);
+    EXPECT_EQ(slabs_of(schedule, 0, 2), learnt);
+}
+
 // The order that makes threads bit-identical: two slabs within 2m of each other (they may
-// write a common force) run one after the other, the lower class first, as on one thread.
+// write a common force) run one after the other, the lower class first, as on one thread —
+// also while the runs move between threads of different speeds.
 TEST(ForceSchedule, SlabsThatShareForcesRunInClassOrderOnAnyTeam) {
     const TwentySlabs t;
     for (int threads : {1, 2, 3}) {
         ForceSchedule schedule;
         schedule.set(t.starts, 5, t.list, threads);
-        for (int pass = 0; pass < 20; ++pass) {
+        const int first_run = slabs_of(schedule, 0, threads);
+        bool moved = false;
+        for (int pass = 0; pass < 3 * ForceSchedule::kPassesPerBalance; ++pass) {
             std::atomic<int> clock{0};
             std::vector<int> started(20, -1), finished(20, -1);
             std::vector<std::atomic<int>> runs(20);
@@ -69,14 +107,15 @@ TEST(ForceSchedule, SlabsThatShareForcesRunInClassOrderOnAnyTeam) {
             {
                 const ForceSchedule::Share share =
                     schedule.share(omp_get_thread_num(), omp_get_num_threads());
+                const double factor = 0.2 * (1 + omp_get_thread_num() + pass % 3);
                 schedule.run(share, [&](int s) {
                     ++runs[s];
                     started[s] = clock++;
-                    volatile double work = 0.0;  // uneven slab times shuffle the interleaving
-                    for (int k = 0; k < 1000 * (s % 3 + (pass + s) % 4); ++k) work = work + k;
+                    slab_work(s, factor);  // uneven slab times shuffle the interleaving
                     finished[s] = clock++;
                 });
             }
+            moved = moved || slabs_of(schedule, 0, threads) != first_run;
             for (int s = 0; s < 20; ++s) {
                 ASSERT_EQ(runs[s].load(), 1) << "slab " << s;
                 for (int d = 1; d <= 4; ++d) {
@@ -88,6 +127,7 @@ TEST(ForceSchedule, SlabsThatShareForcesRunInClassOrderOnAnyTeam) {
                 }
             }
         }
+        EXPECT_EQ(moved, threads > 1) << threads << " threads";
     }
 }
 

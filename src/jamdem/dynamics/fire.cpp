@@ -95,10 +95,12 @@ MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
             Vec3* const velocity = particles_.velocity.data();
             Vec3* const force = particles_.force.data();
             auto own_slabs = [&](auto&& per_slab) {
-                for (int s = mine.first; s < mine.last; ++s) {
-                    per_slab(static_cast<std::size_t>(s), schedule_.slab_start(s),
-                             schedule_.slab_start(s + 1));
-                }
+                schedule_.timed(mine, [&] {
+                    for (int s = mine.first; s < mine.last; ++s) {
+                        per_slab(static_cast<std::size_t>(s), schedule_.slab_start(s),
+                                 schedule_.slab_start(s + 1));
+                    }
+                });
             };
             auto total = [](const std::vector<double>& by_slab) {
                 double sum = 0.0;

@@ -104,14 +104,19 @@ void Simulation::step(double strain_rate) {
     // synchronises through the schedule's slab flags alone (dynamics/force_schedule.hpp).
     run_team(model_, params_.threads, [&](const auto& law, int thread, int team) {
         const ForceSchedule::Share mine = schedule_.share(thread, team);
-        const LargestDisplacements moved = kick_and_drift(
-            schedule_.slab_start(mine.first), schedule_.slab_start(mine.last), dt, scale);
+        LargestDisplacements moved;
+        schedule_.timed(mine, [&] {
+            moved = kick_and_drift(schedule_.slab_start(mine.first),
+                                   schedule_.slab_start(mine.last), dt, scale);
+        });
         const ForceSchedule::Share share = check_list_in_team(thread, team, moved, budget);
         const PairKernel kernel(law, model_.table, box_, strain_rate, params_.drag,
                                 neighbors_.pairs(), particles_, particles_.force.data());
         kernel.forces(schedule_, share);
         schedule_.wait_for_borders(share);
-        kick(schedule_.slab_start(share.first), schedule_.slab_start(share.last), dt);
+        schedule_.timed(share, [&] {
+            kick(schedule_.slab_start(share.first), schedule_.slab_start(share.last), dt);
+        });
     });
     strain_rate_ = strain_rate;
     ++step_count_;
