@@ -9,6 +9,7 @@ add_executable(jamdem_tests
   protocol/run_test.cpp
   unit/analysis_test.cpp
   unit/determinism_test.cpp
+  unit/flush_denormals_test.cpp
   unit/force_schedule_test.cpp
   unit/hgrid_test.cpp
   unit/initial_packing_test.cpp

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "jamdem/contact/regime.hpp"
+#include "jamdem/core/flush_denormals.hpp"
 #include "jamdem/dynamics/simulation.hpp"
 #include "support/scenes.hpp"
 
@@ -95,6 +96,25 @@ TEST(Conservation, DragAloneDecaysVelocityAtItsRate) {
     sim.run(1000);
     const double t = 1000 * dt;
     EXPECT_NEAR(sim.particles().velocity[0].x / 0.1, std::exp(-drag * t / m), 1e-3);
+}
+
+TEST(Conservation, DragNeverLeavesASubnormalVelocity) {
+    // After ~700 e-folds the velocity would fall below the normal doubles, where each operation
+    // costs ~100 cycles. Flushed, the drag's last kicks round to zero and the velocity stops at
+    // a normal ~1e-306 m/s; the particle has travelled v0 m / γ_b, as the closed form says.
+    Particles p;
+    p.add({0.01, 0.01, 0.01}, 1.5e-3, 2000, 0);
+    p.velocity[0] = {0.1, 0, 0};
+    const double m = 1.0 / p.inv_mass[0];
+    const double drag = 1.0;
+    const double dt = 0.05 * m / drag;
+    Simulation sim(std::move(p), PeriodicBox({0.03, 0.03, 0.03}),
+                   {LinearSpringDashpot{}, ContactTable(1, {1e5, 0.0})}, {dt, drag, 1e-4});
+    sim.run(25000);  // ~870 e-folds
+    const double v = sim.particles().velocity[0].x;
+    EXPECT_LT(v, 1e-300);
+    EXPECT_EQ(std::fpclassify(v) == FP_SUBNORMAL, !ScopedFlushDenormals::kFlushes) << v;
+    EXPECT_NEAR((sim.particles().position[0].x - 0.01) / (0.1 * m / drag), 1.0, 0.03);
 }
 
 }  // namespace

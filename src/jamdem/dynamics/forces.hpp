@@ -14,6 +14,7 @@
 #include <omp.h>
 
 #include "jamdem/contact/contact_law.hpp"
+#include "jamdem/core/flush_denormals.hpp"
 #include "jamdem/dynamics/force_schedule.hpp"
 #include "jamdem/neighbor/pair_list.hpp"
 
@@ -126,14 +127,18 @@ private:
 };
 
 /// Runs body(law, thread, team) on each thread of one OpenMP team of `threads` (with one thread
-/// no team is started), the contact law of `model` resolved once outside it. OpenMP may grant
-/// fewer threads than asked (ForceSchedule::share handles that).
+/// no team is started), the contact law of `model` resolved once outside it, with subnormals
+/// flushed (core/flush_denormals.hpp). OpenMP may grant fewer threads than asked
+/// (ForceSchedule::share handles that).
 template <class Body>
 void run_team(const ContactModel& model, int threads, Body&& body) {
     std::visit(
         [&](const auto& law) {
 #pragma omp parallel num_threads(threads) if (threads > 1)
-            body(law, omp_get_thread_num(), omp_get_num_threads());
+            {
+                const ScopedFlushDenormals flush;
+                body(law, omp_get_thread_num(), omp_get_num_threads());
+            }
         },
         model.law);
 }
