@@ -83,38 +83,47 @@ TEST(Conservation, EnergyFluctuationShrinksFourfoldPerHalvingOfDt) {
     EXPECT_NEAR(medium / fine, 4.0, 0.6);
 }
 
+// One free sphere of mass m at x = 0.01 m moving at v0 = 0.1 m/s under a drag γ_b = 1 kg/s, with
+// dt = dt_factor m / γ_b.
+struct FreeSphere {
+    static constexpr double kDrag = 1.0;
+    static constexpr double kDensity = 2000.0;
+    static constexpr double kRadius = 1.5e-3;
+    double mass = kDensity * Particles::sphere_volume(kRadius);
+    double dt;
+    Simulation sim;
+    explicit FreeSphere(double dt_factor)
+        : dt(dt_factor * mass / kDrag),
+          sim(one_sphere(), PeriodicBox({0.03, 0.03, 0.03}),
+              {LinearSpringDashpot{}, ContactTable(1, {1e5, 0.0})}, {dt, kDrag, 1e-4}) {}
+    static Particles one_sphere() {
+        Particles p;
+        p.add({0.01, 0.01, 0.01}, kRadius, kDensity, 0);
+        p.velocity[0] = {0.1, 0, 0};
+        return p;
+    }
+};
+
 TEST(Conservation, DragAloneDecaysVelocityAtItsRate) {
-    // One free particle: the velocity must decay as exp(−γ_b t / m), to O(dt).
-    Particles p;
-    p.add({0.01, 0.01, 0.01}, 1.5e-3, 2000, 0);
-    p.velocity[0] = {0.1, 0, 0};
-    const double m = 1.0 / p.inv_mass[0];
-    const double drag = 1.0;
-    const double dt = 1e-3 * m / drag;
-    Simulation sim(std::move(p), PeriodicBox({0.03, 0.03, 0.03}),
-                   {LinearSpringDashpot{}, ContactTable(1, {1e5, 0.0})}, {dt, drag, 1e-4});
-    sim.run(1000);
-    const double t = 1000 * dt;
-    EXPECT_NEAR(sim.particles().velocity[0].x / 0.1, std::exp(-drag * t / m), 1e-3);
+    // The velocity must decay as exp(−γ_b t / m), to O(dt).
+    FreeSphere s(1e-3);
+    s.sim.run(1000);
+    const double t = 1000 * s.dt;
+    EXPECT_NEAR(s.sim.particles().velocity[0].x / 0.1, std::exp(-FreeSphere::kDrag * t / s.mass),
+                1e-3);
 }
 
 TEST(Conservation, DragNeverLeavesASubnormalVelocity) {
     // After ~700 e-folds the velocity would fall below the normal doubles, where each operation
     // costs ~100 cycles. Flushed, the drag's last kicks round to zero and the velocity stops at
-    // a normal ~1e-306 m/s; the particle has travelled v0 m / γ_b, as the closed form says.
-    Particles p;
-    p.add({0.01, 0.01, 0.01}, 1.5e-3, 2000, 0);
-    p.velocity[0] = {0.1, 0, 0};
-    const double m = 1.0 / p.inv_mass[0];
-    const double drag = 1.0;
-    const double dt = 0.05 * m / drag;
-    Simulation sim(std::move(p), PeriodicBox({0.03, 0.03, 0.03}),
-                   {LinearSpringDashpot{}, ContactTable(1, {1e5, 0.0})}, {dt, drag, 1e-4});
-    sim.run(25000);  // ~870 e-folds
-    const double v = sim.particles().velocity[0].x;
+    // a normal ~1e-306 m/s; the sphere has travelled v0 m / γ_b, as the closed form says.
+    FreeSphere s(0.05);
+    s.sim.run(25000);  // ~870 e-folds
+    const double v = s.sim.particles().velocity[0].x;
     EXPECT_LT(v, 1e-300);
     EXPECT_EQ(std::fpclassify(v) == FP_SUBNORMAL, !ScopedFlushDenormals::kFlushes) << v;
-    EXPECT_NEAR((sim.particles().position[0].x - 0.01) / (0.1 * m / drag), 1.0, 0.03);
+    EXPECT_NEAR((s.sim.particles().position[0].x - 0.01) / (0.1 * s.mass / FreeSphere::kDrag),
+                1.0, 0.03);
 }
 
 }  // namespace
