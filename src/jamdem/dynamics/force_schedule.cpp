@@ -60,14 +60,16 @@ void ForceSchedule::begin_pass() {
     // way towards the speeds, so that one noisy window moves the runs only a little.
     std::vector<double> speed(static_cast<std::size_t>(threads_));
     double total_speed = 0.0;
+    bool all_timed = true;  // a thread without work, or never in a full team, has no speed
     for (std::size_t t = 0; t < speed.size(); ++t) {
         const double seconds = std::chrono::duration<double>(busy_[t].time).count();
         const double cost = cost_before(first_slab_[t + 1]) - cost_before(first_slab_[t]);
-        busy_[t] = Busy{};
-        if (seconds <= 0.0 || cost <= 0.0) return;  // a thread without work or not timed
-        speed[t] = cost / seconds;
+        all_timed = all_timed && seconds > 0.0 && cost > 0.0;
+        speed[t] = all_timed ? cost / seconds : 0.0;
         total_speed += speed[t];
     }
+    busy_.assign(busy_.size(), Busy{});
+    if (!all_timed) return;
     for (std::size_t t = 0; t < speed.size(); ++t) {
         weight_[t] = 0.5 * (weight_[t] + speed[t] / total_speed);
     }

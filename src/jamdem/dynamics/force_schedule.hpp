@@ -34,9 +34,16 @@ public:
         int thread = -1;  // whose speed run() measures; −1 in a smaller team
     };
     Share share(int thread, int team) const;
-    /// First particle of a slab (slab_count() gives N): a share's particles are
-    /// [slab_start(first), slab_start(last)).
+    /// First particle of a slab (slab_count() gives N).
     Index slab_start(int slab) const { return slab_starts_[static_cast<std::size_t>(slab)]; }
+    /// The particles of a share: [first, end).
+    struct ParticleRange {
+        Index first = 0;
+        Index end = 0;
+    };
+    ParticleRange particles_of(const Share& share) const {
+        return {slab_start(share.first), slab_start(share.last)};
+    }
 
     /// Starts a pass (one force evaluation): call once, outside the team, before it runs.
     /// Every kPassesPerBalance passes the runs are moved to the threads' measured speed.

@@ -152,10 +152,8 @@ inline void compute_forces(const ContactModel& model, const PeriodicBox& box, do
     run_team(model, schedule.threads(), [&](const auto& law, int thread, int team) {
         const PairKernel kernel(law, model.table, box, strain_rate, drag, list, p, force);
         const ForceSchedule::Share share = schedule.share(thread, team);
-        for (Index i = schedule.slab_start(share.first); i < schedule.slab_start(share.last);
-             ++i) {
-            force[i] = {};
-        }
+        const ForceSchedule::ParticleRange mine = schedule.particles_of(share);
+        for (Index i = mine.first; i < mine.end; ++i) force[i] = {};
 #pragma omp barrier
         kernel.forces(schedule, share);
     });

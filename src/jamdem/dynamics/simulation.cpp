@@ -53,14 +53,15 @@ void Simulation::evaluate_forces(double strain_rate) {
 
 // One thread's particles at the start of a step: half kick, drift, affine scaling (by exactly 1
 // at rest), forces cleared for the pass. Returns their two largest moves since the inner list.
-LargestDisplacements Simulation::kick_and_drift(Index first, Index end, double dt, double scale) {
+LargestDisplacements Simulation::kick_and_drift(ForceSchedule::ParticleRange range, double dt,
+                                               double scale) {
     Vec3* const velocity = particles_.velocity.data();
     Vec3* const position = particles_.position.data();
     Vec3* const force = particles_.force.data();
     const double* const inv_mass = particles_.inv_mass.data();
     const double half = 0.5 * dt;
     LargestDisplacements moved;
-    for (Index i = first; i < end; ++i) {
+    for (Index i = range.first; i < range.end; ++i) {
         velocity[i] += force[i] * (half * inv_mass[i]);
         position[i] = (position[i] + velocity[i] * dt) * scale;
         force[i] = {};
@@ -70,12 +71,14 @@ LargestDisplacements Simulation::kick_and_drift(Index first, Index end, double d
     return moved;
 }
 
-void Simulation::kick(Index first, Index end, double dt) {
+void Simulation::kick(ForceSchedule::ParticleRange range, double dt) {
     Vec3* const velocity = particles_.velocity.data();
     const Vec3* const force = particles_.force.data();
     const double* const inv_mass = particles_.inv_mass.data();
     const double half = 0.5 * dt;
-    for (Index i = first; i < end; ++i) velocity[i] += force[i] * (half * inv_mass[i]);
+    for (Index i = range.first; i < range.end; ++i) {
+        velocity[i] += force[i] * (half * inv_mass[i]);
+    }
 }
 
 ForceSchedule::Share Simulation::check_list_in_team(int thread, int team,
@@ -105,18 +108,14 @@ void Simulation::step(double strain_rate) {
     run_team(model_, params_.threads, [&](const auto& law, int thread, int team) {
         const ForceSchedule::Share mine = schedule_.share(thread, team);
         LargestDisplacements moved;
-        schedule_.timed(mine, [&] {
-            moved = kick_and_drift(schedule_.slab_start(mine.first),
-                                   schedule_.slab_start(mine.last), dt, scale);
-        });
+        schedule_.timed(mine,
+                        [&] { moved = kick_and_drift(schedule_.particles_of(mine), dt, scale); });
         const ForceSchedule::Share share = check_list_in_team(thread, team, moved, budget);
         const PairKernel kernel(law, model_.table, box_, strain_rate, params_.drag,
                                 neighbors_.pairs(), particles_, particles_.force.data());
         kernel.forces(schedule_, share);
         schedule_.wait_for_borders(share);
-        schedule_.timed(share, [&] {
-            kick(schedule_.slab_start(share.first), schedule_.slab_start(share.last), dt);
-        });
+        schedule_.timed(share, [&] { kick(schedule_.particles_of(share), dt); });
     });
     strain_rate_ = strain_rate;
     ++step_count_;

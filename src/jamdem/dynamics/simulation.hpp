@@ -103,8 +103,9 @@ public:
 
 private:
     void evaluate_forces(double strain_rate);
-    LargestDisplacements kick_and_drift(Index first, Index end, double dt, double scale);
-    void kick(Index first, Index end, double dt);
+    LargestDisplacements kick_and_drift(ForceSchedule::ParticleRange range, double dt,
+                                        double scale);
+    void kick(ForceSchedule::ParticleRange range, double dt);
     // Called by every thread of a team with the two largest displacements of its particles:
     // one barrier, then a refilter or rebuild on one thread if the merged two spend `budget`.
     // Returns the thread's share of the (possibly new) slabs.
