@@ -10,9 +10,11 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <barrier>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <thread>
 #include <vector>
 
 #include "jamdem/contact/regime.hpp"
@@ -133,24 +135,48 @@ void peer_scaling(benchmark::State& state, char name, double size_ratio) {
 // Arguments: tiles per axis. The speedup of two threads over one, measured so that it holds on
 // a host whose speed drifts by tens of percent within minutes (a shared VM): a one-thread and a
 // two-thread copy of the packing take turns, kBlock steps each per iteration, and the counter is
-// the ratio of their median block times. They follow the same trajectory bit for bit.
+// the ratio of their median block times. They follow the same trajectory bit for bit. A third
+// turn runs two more one-thread copies at once, one per core, sharing nothing: `ceiling`, twice
+// the one-thread time over theirs, is what two threads could reach on the host in those
+// minutes (2 when its cores run at one speed and do not slow each other).
 void thread_speedup(benchmark::State& state, char name, double size_ratio) {
     constexpr int kBlock = 200;
     const int tiles = static_cast<int>(state.range(0));
     Simulation one = peer_case(name, size_ratio, 1, tiles);
     Simulation two = peer_case(name, size_ratio, 2, tiles);
-    one.run(200);
-    two.run(200);
-    auto seconds = [](Simulation& sim) {
+    Simulation left = peer_case(name, size_ratio, 1, tiles);
+    Simulation right = peer_case(name, size_ratio, 1, tiles);
+    for (Simulation* sim : {&one, &two, &left, &right}) sim->run(200);
+    auto seconds = [](auto&& run) {
         const auto start = std::chrono::steady_clock::now();
-        sim.run(kBlock);
+        run();
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
-    std::vector<double> t1, t2;
+    // The second copy's thread lives as long as the benchmark: a thread started per block
+    // would first share the caller's core until the scheduler moves it.
+    std::barrier turn(2);
+    bool stop = false;
+    std::thread other([&] {
+        for (;;) {
+            turn.arrive_and_wait();
+            if (stop) return;
+            right.run(kBlock);
+            turn.arrive_and_wait();
+        }
+    });
+    std::vector<double> t1, t2, apart;
     for (auto _ : state) {
-        t1.push_back(seconds(one));
-        t2.push_back(seconds(two));
+        t1.push_back(seconds([&] { one.run(kBlock); }));
+        t2.push_back(seconds([&] { two.run(kBlock); }));
+        apart.push_back(seconds([&] {
+            turn.arrive_and_wait();
+            left.run(kBlock);
+            turn.arrive_and_wait();
+        }));
     }
+    stop = true;
+    turn.arrive_and_wait();
+    other.join();
     auto median = [](std::vector<double> t) {
         std::nth_element(t.begin(), t.begin() + t.size() / 2, t.end());
         return t[t.size() / 2];
@@ -158,6 +184,7 @@ void thread_speedup(benchmark::State& state, char name, double size_ratio) {
     state.counters["ms_1_thread"] = 1e3 * median(t1) / kBlock;
     state.counters["ms_2_threads"] = 1e3 * median(t2) / kBlock;
     state.counters["speedup"] = median(t1) / median(t2);
+    state.counters["ceiling"] = 2.0 * median(t1) / median(apart);
     state.counters["same_positions"] =
         position_hash(one.particles(), one.box()) == position_hash(two.particles(), two.box());
 }
