@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include <atomic>
+#include <algorithm>
 #include <vector>
 
 #include <omp.h>
@@ -10,14 +10,15 @@
 namespace jamdem {
 namespace {
 
-// 20 slabs of 10 particles, 5 classes (m = 2); particle i lists i % 7 pairs (uneven work).
+// 20 slabs of 10 particles, 5 classes (m = 2); particle i lists i % 7 pairs (uneven work),
+// with particles 1, 4, … 19 further on (cyclically), so at most m slabs away.
 struct TwentySlabs {
     std::vector<Index> starts;
     PairList list;
     TwentySlabs() {
         for (Index s = 0; s <= 20; ++s) starts.push_back(10 * s);
         for (Index i = 0; i < 200; ++i) {
-            for (Index k = 0; k < i % 7; ++k) list.neighbors.push_back(i);
+            for (Index k = 0; k < i % 7; ++k) list.neighbors.push_back((i + 1 + 3 * k) % 200);
             list.offsets.push_back(static_cast<Index>(list.neighbors.size()));
         }
     }
@@ -71,12 +72,16 @@ TEST(ForceSchedule, RunsMoveToTheFasterThread) {
     schedule.set(t.starts, 5, t.list, 2);
     ASSERT_EQ(slabs_of(schedule, 0, 2), 10);
     for (int pass = 0; pass < 8 * ForceSchedule::kPassesPerBalance; ++pass) {
-        schedule.begin_pass();
+        schedule.begin_pass(t.list);
 #pragma omp parallel num_threads(2)
         {
             const int thread = omp_get_thread_num();
             const ForceSchedule::Share share = schedule.share(thread, omp_get_num_threads());
-            schedule.run(share, [&](int s) { slab_work(s, thread == 1 ? 3.0 : 1.0); });
+            schedule.run(share, [&](const ForceSchedule::Visit& v) {
+                const int s = v.slab;
+                const SlabRole role = v.role;
+                if (role != SlabRole::ghost) slab_work(s, thread == 1 ? 3.0 : 1.0);
+            });
         }
     }
     // Thread 1 takes three times longer per slab: balanced, thread 0 would run 15 slabs. Other
@@ -90,46 +95,119 @@ TEST(ForceSchedule, RunsMoveToTheFasterThread) {
     EXPECT_EQ(slabs_of(schedule, 0, 2), learnt);
 }
 
-// The order that makes threads bit-identical: two slabs within 2m of each other (they may
-// write a common force) run one after the other, the lower class first, as on one thread —
-// also while the runs move between threads of different speeds.
-TEST(ForceSchedule, SlabsThatShareForcesRunInClassOrderOnAnyTeam) {
+// Cyclic distance between two of 20 slabs.
+int slab_distance(int a, int b) {
+    const int d = a > b ? a - b : b - a;
+    return d < 20 - d ? d : 20 - d;
+}
+
+// What makes threads bit-identical without sharing a force: each thread takes its own slabs,
+// and as ghosts exactly the other slabs within m, class by class as on one thread; its own
+// slabs next to another thread's are borders (their pairs write its own forces only). Checked
+// on teams of 1–3 while the runs move between threads of different speeds.
+TEST(ForceSchedule, EachThreadTakesItsSlabsAndTheGhostsWithinReachInClassOrder) {
     const TwentySlabs t;
+    const int m = 2;
     for (int threads : {1, 2, 3}) {
         ForceSchedule schedule;
-        schedule.set(t.starts, 5, t.list, threads);
+        schedule.set(t.starts, 2 * m + 1, t.list, threads);
         const int first_run = slabs_of(schedule, 0, threads);
         bool moved = false;
         for (int pass = 0; pass < 3 * ForceSchedule::kPassesPerBalance; ++pass) {
-            std::atomic<int> clock{0};
-            std::vector<int> started(20, -1), finished(20, -1);
-            std::vector<std::atomic<int>> runs(20);
-            schedule.begin_pass();
+            std::vector<std::vector<ForceSchedule::Visit>> visits(threads);
+            std::vector<ForceSchedule::Share> shares(threads);
+            schedule.begin_pass(t.list);
 #pragma omp parallel num_threads(threads)
             {
-                const ForceSchedule::Share share =
-                    schedule.share(omp_get_thread_num(), omp_get_num_threads());
-                const double factor = 0.2 * (1 + omp_get_thread_num() + pass % 3);
-                schedule.run(share, [&](int s) {
-                    ++runs[s];
-                    started[s] = clock++;
-                    slab_work(s, factor);  // uneven slab times shuffle the interleaving
-                    finished[s] = clock++;
+                const int thread = omp_get_thread_num();
+                const ForceSchedule::Share share = schedule.share(thread, omp_get_num_threads());
+                shares[thread] = share;
+                const double factor = 0.2 * (1 + thread + pass % 3);
+                schedule.run(share, [&](const ForceSchedule::Visit& v) {
+                const int s = v.slab;
+                const SlabRole role = v.role;
+                    visits[thread].push_back({s, role});
+                    if (role != SlabRole::ghost) slab_work(s, factor);
                 });
             }
             moved = moved || slabs_of(schedule, 0, threads) != first_run;
-            for (int s = 0; s < 20; ++s) {
-                ASSERT_EQ(runs[s].load(), 1) << "slab " << s;
-                for (int d = 1; d <= 4; ++d) {
-                    const int other = (s + d) % 20;
-                    const int before = s % 5 < other % 5 ? s : other;
-                    const int after = before == s ? other : s;
-                    EXPECT_LT(finished[before], started[after])
-                        << threads << " threads, slabs " << before << " and " << after;
+            std::vector<int> owners(20, 0);
+            for (int thread = 0; thread < threads; ++thread) {
+                const ForceSchedule::Share& share = shares[thread];
+                auto owned = [&](int s) { return s >= share.first && s < share.last; };
+                std::vector<int> seen(20, 0);
+                int last_class = 0;
+                for (const ForceSchedule::Visit& v : visits[thread]) {
+                    ++seen[v.slab];
+                    EXPECT_GE(v.slab % 5, last_class) << threads << " threads";
+                    last_class = v.slab % 5;
+                }
+                for (int s = 0; s < 20; ++s) {
+                    bool foreign_near = false, own_near = false;
+                    for (int other = 0; other < 20; ++other) {
+                        if (other == s || slab_distance(s, other) > m) continue;
+                        (owned(other) ? own_near : foreign_near) = true;
+                    }
+                    const bool taken = owned(s) || own_near;
+                    ASSERT_EQ(seen[s], taken ? 1 : 0) << threads << " threads, slab " << s;
+                    if (!taken) continue;
+                    const auto v = std::find_if(visits[thread].begin(), visits[thread].end(),
+                                                [&](const auto& x) { return x.slab == s; });
+                    const SlabRole expected = !owned(s)     ? SlabRole::ghost
+                                              : foreign_near ? SlabRole::border
+                                                             : SlabRole::own;
+                    EXPECT_EQ(v->role, expected) << threads << " threads, slab " << s;
+                    owners[s] += owned(s) ? 1 : 0;
                 }
             }
+            for (int s = 0; s < 20; ++s) ASSERT_EQ(owners[s], 1) << "slab " << s;
         }
         EXPECT_EQ(moved, threads > 1) << threads << " threads";
+    }
+}
+
+// A thread evaluates every listed pair into its particles from another thread's particle, once,
+// as a ghost pair of that particle's slab — also after the runs moved.
+TEST(ForceSchedule, EveryPairIntoAThreadFromAnotherIsOneOfItsGhostPairs) {
+    const TwentySlabs t;
+    for (int threads : {2, 3}) {
+        ForceSchedule schedule;
+        schedule.set(t.starts, 5, t.list, threads);
+        for (int pass = 0; pass < 2 * ForceSchedule::kPassesPerBalance; ++pass) {
+            schedule.begin_pass(t.list);
+#pragma omp parallel num_threads(threads)
+            {
+                const int thread = omp_get_thread_num();
+                const ForceSchedule::Share share = schedule.share(thread, omp_get_num_threads());
+                schedule.run(share, [&](const ForceSchedule::Visit& v) {
+                    if (v.role != SlabRole::ghost) slab_work(v.slab, thread == 1 ? 2.0 : 1.0);
+                });
+            }
+        }
+        for (int thread = 0; thread < threads; ++thread) {
+            const ForceSchedule::Share share = schedule.share(thread, threads);
+            const ForceSchedule::ParticleRange own = schedule.particles_of(share);
+            std::vector<std::pair<Index, Index>> expected;  // (i, k), i in slab order
+            for (Index i = 0; i < 200; ++i) {
+                if (own.contains(i)) continue;
+                for (Index k = t.list.offsets[i]; k < t.list.offsets[i + 1]; ++k) {
+                    if (own.contains(t.list.neighbors[k])) expected.emplace_back(i, k);
+                }
+            }
+            std::vector<std::pair<Index, Index>> found;
+            for (const ForceSchedule::Visit& v : schedule.plan_of(share)) {
+                for (std::size_t p = v.first_pair; p < v.end_pair; ++p) {
+                    const ForceSchedule::ListedPair& pair = schedule.cross_pairs(share)[p];
+                    EXPECT_EQ(v.role, SlabRole::ghost);
+                    EXPECT_GE(pair.i, schedule.slab_start(v.slab));
+                    EXPECT_LT(pair.i, schedule.slab_start(v.slab + 1));
+                    found.emplace_back(pair.i, pair.k);
+                }
+            }
+            std::sort(found.begin(), found.end());
+            EXPECT_FALSE(expected.empty());
+            EXPECT_EQ(found, expected) << threads << " threads, thread " << thread;
+        }
     }
 }
 

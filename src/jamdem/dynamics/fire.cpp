@@ -83,7 +83,7 @@ MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
         v2_by_slab.resize(slabs);
         f2_by_slab.resize(slabs);
         const double budget = neighbors_.inner_budget(box_);
-        schedule_.begin_pass();
+        schedule_.begin_pass(neighbors_.pairs());
         // The FIRE state after this step: every thread computes the same values from the
         // same sums; thread 0 stores them.
         double next_dt = dt, next_alpha = alpha;

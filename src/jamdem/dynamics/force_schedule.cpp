@@ -12,8 +12,8 @@ void ForceSchedule::set(std::vector<Index> slab_starts, int classes, const PairL
     reach_ = (classes - 1) / 2;
     threads_ = threads;
     const int slabs = slab_count();
-    if (static_cast<int>(done_.size()) != slabs) {
-        done_ = std::vector<Flag>(static_cast<std::size_t>(slabs));
+    if (static_cast<int>(done_.size()) != threads) {
+        done_ = std::vector<Flag>(static_cast<std::size_t>(threads));
     }
     cost_before_.resize(static_cast<std::size_t>(slabs) + 1);
     for (int s = 0; s <= slabs; ++s) {
@@ -27,10 +27,11 @@ void ForceSchedule::set(std::vector<Index> slab_starts, int classes, const PairL
     }
     busy_.assign(static_cast<std::size_t>(threads), Busy{});
     passes_since_balance_ = 0;
-    assign_runs();
+    solo_plan_ = plan(0, slabs);
+    assign_runs(list);
 }
 
-void ForceSchedule::assign_runs() {
+void ForceSchedule::assign_runs(const PairList& list) {
     const int slabs = slab_count();
     const double total = cost_before(slabs);
     first_slab_.assign(static_cast<std::size_t>(threads_) + 1, slabs);
@@ -50,9 +51,75 @@ void ForceSchedule::assign_runs() {
         }
         first_slab_[static_cast<std::size_t>(t)] = slab;
     }
+    auto owner = [&](int s) {
+        return static_cast<int>(std::upper_bound(first_slab_.begin(), first_slab_.end() - 1, s) -
+                                first_slab_.begin()) - 1;
+    };
+    plans_.resize(static_cast<std::size_t>(threads_));
+    readers_.assign(static_cast<std::size_t>(threads_), {});
+    for (int t = 0; t < threads_; ++t) {
+        const auto ut = static_cast<std::size_t>(t);
+        plans_[ut] = plan(first_slab_[ut], first_slab_[ut + 1]);
+        // Slabs within m are symmetric: the owners of t's ghosts read t's particles.
+        for (const Visit& v : plans_[ut]) {
+            const int reader = owner(v.slab);
+            std::vector<int>& r = readers_[ut];
+            if (v.role == SlabRole::ghost && std::find(r.begin(), r.end(), reader) == r.end()) {
+                r.push_back(reader);
+            }
+        }
+    }
+    list_changed(list);
 }
 
-void ForceSchedule::begin_pass() {
+void ForceSchedule::list_changed(const PairList& list) {
+    cross_pairs_.resize(static_cast<std::size_t>(threads_));
+    for (int t = 0; t < threads_; ++t) {
+        const auto ut = static_cast<std::size_t>(t);
+        const ParticleRange own = particles_of(share(t, threads_));
+        std::vector<ListedPair>& pairs = cross_pairs_[ut];
+        pairs.clear();
+        for (Visit& v : plans_[ut]) {
+            v.first_pair = pairs.size();
+            if (v.role == SlabRole::ghost) {
+                for (Index i = slab_start(v.slab); i < slab_start(v.slab + 1); ++i) {
+                    for (Index k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+                        if (own.contains(list.neighbors[k])) pairs.push_back({i, k});
+                    }
+                }
+            }
+            v.end_pair = pairs.size();
+        }
+    }
+}
+
+std::vector<ForceSchedule::Visit> ForceSchedule::plan(int first, int last) const {
+    const int slabs = slab_count();
+    std::vector<Visit> visits;
+    if (first == last) return visits;
+    auto owned = [&](int s) { return s >= first && s < last; };
+    // Whether a slab within m of s (cyclically) is owned, or is not.
+    auto within_reach = [&](int s, bool of_owned) {
+        for (int d = 1; d <= reach_; ++d) {
+            for (int other : {(s + d) % slabs, (s - d + slabs) % slabs}) {
+                if (owned(other) == of_owned) return true;
+            }
+        }
+        return false;
+    };
+    for (int c = 0; c < classes_; ++c) {
+        for (int s = c; s < slabs; s += classes_) {
+            if (owned(s)) {
+                visits.push_back({s, within_reach(s, false) ? SlabRole::border : SlabRole::own});
+            } else if (within_reach(s, true)) {
+                visits.push_back({s, SlabRole::ghost});
+            }
+        }
+    }
+    return visits;
+}
+
+void ForceSchedule::begin_pass(const PairList& list) {
     ++pass_;
     if (threads_ == 1 || ++passes_since_balance_ < kPassesPerBalance) return;
     passes_since_balance_ = 0;
@@ -73,7 +140,7 @@ void ForceSchedule::begin_pass() {
     for (std::size_t t = 0; t < speed.size(); ++t) {
         weight_[t] = 0.5 * (weight_[t] + speed[t] / total_speed);
     }
-    assign_runs();
+    assign_runs(list);
 }
 
 ForceSchedule::Share ForceSchedule::share(int thread, int team) const {
@@ -82,23 +149,19 @@ ForceSchedule::Share ForceSchedule::share(int thread, int team) const {
             first_slab_[static_cast<std::size_t>(thread) + 1], thread};
 }
 
-ForceSchedule::Clock::duration ForceSchedule::wait(int slab) const {
-    const std::atomic<std::uint64_t>& flag = done_[static_cast<std::size_t>(slab)].pass;
-    if (flag.load(std::memory_order_acquire) == pass_) return {};
-    const Clock::time_point start = Clock::now();
-    // Spin: the other thread is at most a slab away. Yield if it is not running at all.
-    for (int spins = 0; flag.load(std::memory_order_acquire) != pass_; ++spins) {
-        if (spins > 4096) std::this_thread::yield();
-    }
-    return Clock::now() - start;
+const std::vector<ForceSchedule::Visit>& ForceSchedule::plan_of(const Share& share) const {
+    if (share.thread >= 0) return plans_[static_cast<std::size_t>(share.thread)];
+    static const std::vector<Visit> none;
+    return share.first == share.last ? none : solo_plan_;
 }
 
 void ForceSchedule::wait_for_borders(const Share& share) const {
-    if (share.first == share.last) return;
-    const int slabs = slab_count();
-    for (int d = 1; d <= reach_; ++d) {
-        for (int other : {(share.last - 1 + d) % slabs, (share.first - d + slabs) % slabs}) {
-            if (!owns(share, other)) wait(other);
+    if (share.thread < 0) return;
+    for (int reader : readers_[static_cast<std::size_t>(share.thread)]) {
+        const std::atomic<std::uint64_t>& flag = done_[static_cast<std::size_t>(reader)].pass;
+        // Spin: the other thread is near the end of its pass. Yield if it is not running.
+        for (int spins = 0; flag.load(std::memory_order_acquire) != pass_; ++spins) {
+            if (spins > 4096) std::this_thread::yield();
         }
     }
 }

@@ -1,15 +1,20 @@
 #pragma once
 /// ForceSchedule: how the half-list force loop is split over threads without changing a bit.
 /// Particles are grouped into slabs of consecutive indices (neighbor/spatial_order.hpp) whose
-/// listed pairs reach at most m slabs away, so two slabs write a common force only if they lie
-/// within 2m of each other. The sum order is fixed by the slabs alone: class by class (slab s is
-/// in class s mod (2m + 1)), slab by slab, particle by particle. Each thread owns a contiguous
-/// run of slabs, balanced by pair count, and takes its slabs in that order; before a slab it
-/// waits only for the slabs of lower class within 2m that other threads own (a per-slab flag,
-/// no barrier). Every force then receives its terms in the same order whatever the number of
-/// threads, so results are bit-identical, and threads wait for each other only at the two ends
-/// of their runs. Since the runs do not change a bit, they follow the threads' measured speed:
-/// on a shared host one core may run at two thirds of the other's pace for seconds at a time.
+/// listed pairs reach at most m slabs away. The sum order is fixed by the slabs alone: class by
+/// class (slab s is in class s mod (2m + 1)), slab by slab, particle by particle; a particle
+/// receives terms from slabs within m only, so from at most one slab per class.
+/// Each thread owns a contiguous run of slabs, balanced by its measured speed, and writes the
+/// forces of its own particles only (LAMMPS's "newton off" at processor borders): in class
+/// order it takes its own slabs and, as ghosts, the other threads' slabs within m of its run,
+/// of which it evaluates only the pairs into its own particles (found again whenever the list
+/// or the runs change, list_changed). A pair across a thread border
+/// is evaluated on both sides, identically; every force receives its terms in the one-thread
+/// order whatever the number of threads, so results are bit-identical, and no force cache line
+/// ever changes core. The pass needs no waits: only the half kick after it, which changes
+/// velocities that the neighbouring threads read, waits for them (wait_for_borders).
+/// Since the runs do not change a bit, they follow the threads' measured speed: on a shared
+/// host one core may run at two thirds of the other's pace for seconds at a time.
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -18,6 +23,13 @@
 #include "jamdem/neighbor/pair_list.hpp"
 
 namespace jamdem {
+
+/// How a thread takes a slab in its force pass.
+enum class SlabRole : std::uint8_t {
+    own,     // its own slab, every partner slab its own too: forces on both ends of each pair
+    border,  // its own slab, partner slabs of other threads: forces on its own particles only
+    ghost,   // another thread's slab within m of its run: only the pairs into its particles
+};
 
 class ForceSchedule {
 public:
@@ -40,14 +52,15 @@ public:
     struct ParticleRange {
         Index first = 0;
         Index end = 0;
+        bool contains(Index i) const { return i - first < end - first; }  // unsigned wrap
     };
     ParticleRange particles_of(const Share& share) const {
         return {slab_start(share.first), slab_start(share.last)};
     }
 
-    /// Starts a pass (one force evaluation): call once, outside the team, before it runs.
-    /// Every kPassesPerBalance passes the runs are moved to the threads' measured speed.
-    void begin_pass();
+    /// Starts a pass (one force evaluation) over `list`: call once, outside the team, before
+    /// it runs. Every kPassesPerBalance passes the runs are moved to the threads' measured speed.
+    void begin_pass(const PairList& list);
     /// Runs work() as part of the thread's own work: its duration counts towards the balance.
     template <class Work>
     void timed(const Share& share, Work&& work) const {
@@ -55,31 +68,43 @@ public:
         work();
         add_work(share, Clock::now() - start);
     }
-    /// Runs slab(s) for the slabs of `share` in the schedule's order, each after the slabs it
-    /// must follow; marks each done. Called by every thread of the team. Timed as the thread's
-    /// own work, waits excluded.
+    /// A thread's force pass: slab(s, role) for its own slabs and their ghosts, in the
+    /// schedule's order, timed as its own work; then marks the thread's pass done.
     template <class SlabFn>
     void run(const Share& share, SlabFn&& slab) const {
-        const Clock::time_point start = Clock::now();
-        Clock::duration waited{};
-        const int slabs = slab_count();
-        for (int c = 0; c < classes_; ++c) {
-            for (int s = share.first + (c - share.first % classes_ + classes_) % classes_;
-                 s < share.last; s += classes_) {
-                for (int d = 1; d <= 2 * reach_; ++d) {
-                    for (int other : {(s + d) % slabs, (s - d + slabs) % slabs}) {
-                        if (other % classes_ < c && !owns(share, other)) waited += wait(other);
-                    }
-                }
-                slab(s);
-                done_[static_cast<std::size_t>(s)].pass.store(pass_, std::memory_order_release);
-            }
+        timed(share, [&] {
+            for (const Visit& v : plan_of(share)) slab(v);
+        });
+        if (share.thread >= 0) {
+            done_[static_cast<std::size_t>(share.thread)].pass.store(pass_,
+                                                                     std::memory_order_release);
         }
-        add_work(share, Clock::now() - start - waited);
     }
-    /// Waits until every force of the share's particles is complete: the slabs within m of
-    /// the share that other threads own are done.
+    /// Waits until the threads that read the share's particles in this pass (those owning
+    /// slabs within m of it) have finished it, so that the share's velocities may change.
     void wait_for_borders(const Share& share) const;
+
+    /// A slab as a thread's pass takes it.
+    struct Visit {
+        int slab = 0;
+        SlabRole role = SlabRole::own;
+        // A ghost's pairs into the thread's particles: [first_pair, end_pair) of cross_pairs().
+        std::size_t first_pair = 0;
+        std::size_t end_pair = 0;
+    };
+    /// A listed pair k of particle i.
+    struct ListedPair {
+        Index i = 0;
+        Index k = 0;
+    };
+    /// The pairs of a share's ghost slabs into its own particles, slab by slab in its plan.
+    const std::vector<ListedPair>& cross_pairs(const Share& share) const {
+        return cross_pairs_[static_cast<std::size_t>(share.thread)];
+    }
+    /// Finds the ghosts' pairs in `list` again: call after it changed.
+    void list_changed(const PairList& list);
+    /// The visits of a share's pass, in order.
+    const std::vector<Visit>& plan_of(const Share& share) const;
 
     int threads() const { return threads_; }
     int slab_count() const { return static_cast<int>(slab_starts_.size()) - 1; }
@@ -90,7 +115,7 @@ public:
     static constexpr int kPassesPerBalance = 128;
 
 private:
-    // One per slab, alone in its cache line: the threads poll the flags at their borders.
+    // One per thread, alone in its cache line: the pass it last finished.
     struct alignas(64) Flag {
         std::atomic<std::uint64_t> pass{0};
         Flag() = default;
@@ -101,18 +126,15 @@ private:
             return *this;
         }
     };
-    static bool owns(const Share& share, int slab) {
-        return slab >= share.first && slab < share.last;
-    }
     void add_work(const Share& share, Clock::duration work) const {
         if (share.thread >= 0) busy_[static_cast<std::size_t>(share.thread)].time += work;
     }
-    // Returns the time spent waiting.
-    Clock::duration wait(int slab) const;
     // Work of the slabs before `slab`: their particles plus their listed pairs.
     double cost_before(int slab) const { return cost_before_[static_cast<std::size_t>(slab)]; }
-    // Runs of contiguous slabs with costs in the proportions of weight_.
-    void assign_runs();
+    // Runs of contiguous slabs with costs in the proportions of weight_, and their plans.
+    void assign_runs(const PairList& list);
+    // The visits, in class order, of a thread that owns the slabs [first, last).
+    std::vector<Visit> plan(int first, int last) const;
     // Per thread, alone in its cache line: its own work since the last balance.
     struct alignas(64) Busy {
         Clock::duration time{};
@@ -125,7 +147,11 @@ private:
     std::vector<double> cost_before_{0.0, 0.0};
     std::vector<double> weight_{1.0};  // per thread: its part of the work, by its speed
     std::vector<int> first_slab_{0, 0};  // per thread, then the slab count
-    mutable std::vector<Flag> done_;  // synchronisation state of the current pass
+    std::vector<std::vector<Visit>> plans_{{}};  // per thread
+    std::vector<std::vector<ListedPair>> cross_pairs_{{}};  // per thread
+    std::vector<Visit> solo_plan_;  // every slab, for a thread alone in a smaller team
+    std::vector<std::vector<int>> readers_{{}};  // per thread: the threads within m of its run
+    mutable std::vector<Flag> done_{1};  // per thread
     mutable std::vector<Busy> busy_{1};
     std::uint64_t pass_ = 0;
     int passes_since_balance_ = 0;

@@ -48,10 +48,11 @@ public:
           shift_(image_shifts(box)), force_(forces) {}
 
     /// The pairs of particles [first, end); the totals in PairMode::measure (empty otherwise).
+    /// Forces go to i and, if in `writes`, to j (a thread's border slabs write only its own).
     /// Members are copied to locals first: through the team's shared data the compiler would
     /// otherwise reload them after every force store.
     template <PairMode kMode>
-    ForceTotals particles(Index first, Index end) const {
+    ForceTotals particles(Index first, Index end, ForceSchedule::ParticleRange writes) const {
         constexpr bool kMeasure = kMode == PairMode::measure;
         const Law law = law_;
         const double strain_rate = strain_rate_;
@@ -94,7 +95,7 @@ public:
                 } else {
                     const Vec3 fij = d * (f * inverse_r);
                     fi += fij;
-                    force[j] -= fij;
+                    if (writes.contains(j)) force[j] -= fij;
                 }
             }
             if constexpr (!kMeasure) force[i] += fi - drag * vi;
@@ -102,15 +103,60 @@ public:
         return totals;
     }
 
-    /// One thread's part of a force pass, after the forces were zeroed: its slabs in the
-    /// schedule's order (dynamics/force_schedule.hpp).
+    /// One thread's force pass, after the forces of its particles were zeroed: its slabs and
+    /// their ghosts in the schedule's order (dynamics/force_schedule.hpp).
     void forces(const ForceSchedule& schedule, const ForceSchedule::Share& share) const {
-        schedule.run(share, [&](int slab) {
-            particles<PairMode::forces>(schedule.slab_start(slab), schedule.slab_start(slab + 1));
+        const ForceSchedule::ParticleRange own = schedule.particles_of(share);
+        const ForceSchedule::ParticleRange everyone{0, schedule.slab_start(schedule.slab_count())};
+        const std::vector<ForceSchedule::ListedPair>& pairs =
+            share.thread >= 0 ? schedule.cross_pairs(share) : no_pairs_;
+        schedule.run(share, [&](const ForceSchedule::Visit& v) {
+            if (v.role == SlabRole::ghost) {
+                ghost_pairs(pairs.data() + v.first_pair, pairs.data() + v.end_pair);
+            } else {
+                particles<PairMode::forces>(schedule.slab_start(v.slab),
+                                            schedule.slab_start(v.slab + 1),
+                                            v.role == SlabRole::border ? own : everyone);
+            }
         });
     }
 
+    /// A ghost slab's pairs into the thread's own particles: −F to j only. The pair force is
+    /// written out as in particles(), term for term, so that both ends of a pair across a
+    /// thread border get the same bits (the thread-count determinism tests hold the two
+    /// equal); one helper for both made the one-thread step 3–4 % slower (GCC 12). Not inlined,
+    /// so that the plain loop keeps its code.
+    [[gnu::noinline]] void ghost_pairs(const ForceSchedule::ListedPair* first,
+                                       const ForceSchedule::ListedPair* end) const {
+        const Law law = law_;
+        const double strain_rate = strain_rate_;
+        const Vec3* const position = position_;
+        const Vec3* const velocity = velocity_;
+        const double* const radius = radius_;
+        const Species* const species = species_;
+        const Index* const neighbors = neighbors_;
+        const std::uint8_t* const image = image_;
+        const std::array<Vec3, 27> shift = shift_;
+        Vec3* const force = force_;
+        for (const ForceSchedule::ListedPair* p = first; p != end; ++p) {
+            const Index i = p->i, k = p->k;
+            const Index j = neighbors[k];
+            const Vec3 d = position[i] - position[j] + shift[image[k]];
+            const double sum_radii = radius[i] + radius[j];
+            const double r2 = norm2(d);
+            if (r2 >= sum_radii * sum_radii) continue;
+            const double r = std::sqrt(r2);
+            const double inverse_r = 1.0 / r;
+            const double overlap = sum_radii - r;
+            const double rate = -dot(d, velocity[i] - velocity[j]) * inverse_r - strain_rate * r;
+            const PairCoefficients& c = table_(species[i], species[j]);
+            const double f = law.force(c, overlap, rate);
+            force[j] -= d * (f * inverse_r);
+        }
+    }
+
 private:
+    static inline const std::vector<ForceSchedule::ListedPair> no_pairs_{};
     const Law& law_;
     const ContactTable& table_;
     double strain_rate_;
@@ -147,7 +193,7 @@ void run_team(const ContactModel& model, int threads, Body&& body) {
 inline void compute_forces(const ContactModel& model, const PeriodicBox& box, double strain_rate,
                            double drag, const PairList& list, Particles& p,
                            ForceSchedule& schedule) {
-    schedule.begin_pass();
+    schedule.begin_pass(list);
     Vec3* const force = p.force.data();
     run_team(model, schedule.threads(), [&](const auto& law, int thread, int team) {
         const PairKernel kernel(law, model.table, box, strain_rate, drag, list, p, force);
@@ -166,8 +212,8 @@ inline ForceTotals measure_contacts(const ContactModel& model, const PeriodicBox
     return std::visit(
         [&](const auto& law) {
             const PairKernel kernel(law, model.table, box, strain_rate, 0.0, list, p, nullptr);
-            return kernel.template particles<PairMode::measure>(
-                0, static_cast<Index>(list.offsets.size() - 1));
+            const auto n = static_cast<Index>(list.offsets.size() - 1);
+            return kernel.template particles<PairMode::measure>(0, n, {0, n});
         },
         model.law);
 }

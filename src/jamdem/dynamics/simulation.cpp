@@ -90,7 +90,13 @@ ForceSchedule::Share Simulation::check_list_in_team(int thread, int team,
     for (int t = 0; t < team; ++t) moved.merge(moved_[static_cast<std::size_t>(t)]);
     if (moved.first + moved.second >= budget) {  // the same answer on every thread
 #pragma omp single
-        if (!neighbors_.refresh(particles_, box_)) rebuild_neighbors();
+        {
+            if (neighbors_.refresh(particles_, box_)) {
+                schedule_.list_changed(neighbors_.pairs());
+            } else {
+                rebuild_neighbors();
+            }
+        }
     }
     return schedule_.share(thread, team);  // a rebuild re-sorts the particles
 }
@@ -99,12 +105,13 @@ void Simulation::step(double strain_rate) {
     const double dt = params_.time_step;
     const double scale = std::exp(strain_rate * dt);
     box_.set_lengths(box_.lengths() * scale);
-    schedule_.begin_pass();
+    schedule_.begin_pass(neighbors_.pairs());
     // Taken before the team starts: a refilter in it changes the reference.
     const double budget = neighbors_.inner_budget(box_);
     // One team for the whole step: each thread kicks, drifts and clears the forces of the
-    // particles of its own slabs, the list check is the only barrier, and the force pass
-    // synchronises through the schedule's slab flags alone (dynamics/force_schedule.hpp).
+    // particles of its own slabs, the list check is the only barrier, the force pass writes
+    // only the thread's own forces, and the last half kick waits only for the neighbouring
+    // threads to finish reading the velocities it changes (dynamics/force_schedule.hpp).
     run_team(model_, params_.threads, [&](const auto& law, int thread, int team) {
         const ForceSchedule::Share mine = schedule_.share(thread, team);
         LargestDisplacements moved;
@@ -124,7 +131,11 @@ void Simulation::step(double strain_rate) {
 void Simulation::deform(double factor) {
     deform_affinely(box_, particles_.position, factor);
     for (auto& v : particles_.velocity) v = {};
-    if (!neighbors_.refresh(particles_, box_)) rebuild_neighbors();
+    if (neighbors_.refresh(particles_, box_)) {
+        schedule_.list_changed(neighbors_.pairs());
+    } else {
+        rebuild_neighbors();
+    }
     strain_rate_ = 0.0;
     evaluate_forces(0.0);
 }
