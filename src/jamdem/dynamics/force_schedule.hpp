@@ -68,7 +68,7 @@ public:
         work();
         add_work(share, Clock::now() - start);
     }
-    /// A thread's force pass: slab(s, role) for its own slabs and their ghosts, in the
+    /// A thread's force pass: slab(visit) for its own slabs and their ghosts, in the
     /// schedule's order, timed as its own work; then marks the thread's pass done.
     template <class SlabFn>
     void run(const Share& share, SlabFn&& slab) const {
