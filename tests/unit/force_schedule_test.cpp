@@ -78,9 +78,7 @@ TEST(ForceSchedule, RunsMoveToTheFasterThread) {
             const int thread = omp_get_thread_num();
             const ForceSchedule::Share share = schedule.share(thread, omp_get_num_threads());
             schedule.run(share, [&](const ForceSchedule::Visit& v) {
-                const int s = v.slab;
-                const SlabRole role = v.role;
-                if (role != SlabRole::ghost) slab_work(s, thread == 1 ? 3.0 : 1.0);
+                if (v.role != SlabRole::ghost) slab_work(v.slab, thread == 1 ? 3.0 : 1.0);
             });
         }
     }
@@ -124,10 +122,8 @@ TEST(ForceSchedule, EachThreadTakesItsSlabsAndTheGhostsWithinReachInClassOrder) 
                 shares[thread] = share;
                 const double factor = 0.2 * (1 + thread + pass % 3);
                 schedule.run(share, [&](const ForceSchedule::Visit& v) {
-                const int s = v.slab;
-                const SlabRole role = v.role;
-                    visits[thread].push_back({s, role});
-                    if (role != SlabRole::ghost) slab_work(s, factor);
+                    visits[thread].push_back(v);
+                    if (v.role != SlabRole::ghost) slab_work(v.slab, factor);
                 });
             }
             moved = moved || slabs_of(schedule, 0, threads) != first_run;
@@ -173,6 +169,7 @@ TEST(ForceSchedule, EveryPairIntoAThreadFromAnotherIsOneOfItsGhostPairs) {
     for (int threads : {2, 3}) {
         ForceSchedule schedule;
         schedule.set(t.starts, 5, t.list, threads);
+        const int first_run = slabs_of(schedule, 0, threads);
         for (int pass = 0; pass < 2 * ForceSchedule::kPassesPerBalance; ++pass) {
             schedule.begin_pass(t.list);
 #pragma omp parallel num_threads(threads)
@@ -184,6 +181,7 @@ TEST(ForceSchedule, EveryPairIntoAThreadFromAnotherIsOneOfItsGhostPairs) {
                 });
             }
         }
+        EXPECT_NE(slabs_of(schedule, 0, threads), first_run) << threads << " threads";
         for (int thread = 0; thread < threads; ++thread) {
             const ForceSchedule::Share share = schedule.share(thread, threads);
             const ForceSchedule::ParticleRange own = schedule.particles_of(share);
@@ -196,9 +194,11 @@ TEST(ForceSchedule, EveryPairIntoAThreadFromAnotherIsOneOfItsGhostPairs) {
             }
             std::vector<std::pair<Index, Index>> found;
             for (const ForceSchedule::Visit& v : schedule.plan_of(share)) {
-                for (std::size_t p = v.first_pair; p < v.end_pair; ++p) {
-                    const ForceSchedule::ListedPair& pair = schedule.cross_pairs(share)[p];
-                    EXPECT_EQ(v.role, SlabRole::ghost);
+                if (v.role != SlabRole::ghost) {
+                    EXPECT_EQ(v.first_pair, v.end_pair);
+                    continue;
+                }
+                for (const ForceSchedule::ListedPair& pair : schedule.ghost_pairs(share, v)) {
                     EXPECT_GE(pair.i, schedule.slab_start(v.slab));
                     EXPECT_LT(pair.i, schedule.slab_start(v.slab + 1));
                     found.emplace_back(pair.i, pair.k);

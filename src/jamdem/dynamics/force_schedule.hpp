@@ -18,6 +18,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "jamdem/neighbor/pair_list.hpp"
@@ -88,7 +89,7 @@ public:
     struct Visit {
         int slab = 0;
         SlabRole role = SlabRole::own;
-        // A ghost's pairs into the thread's particles: [first_pair, end_pair) of cross_pairs().
+        // A ghost's pairs into the thread's particles: [first_pair, end_pair) of its list.
         std::size_t first_pair = 0;
         std::size_t end_pair = 0;
     };
@@ -97,9 +98,10 @@ public:
         Index i = 0;
         Index k = 0;
     };
-    /// The pairs of a share's ghost slabs into its own particles, slab by slab in its plan.
-    const std::vector<ListedPair>& cross_pairs(const Share& share) const {
-        return cross_pairs_[static_cast<std::size_t>(share.thread)];
+    /// The pairs of a ghost visit of a share's plan into the share's own particles.
+    std::span<const ListedPair> ghost_pairs(const Share& share, const Visit& ghost) const {
+        return std::span(cross_pairs_[static_cast<std::size_t>(share.thread)])
+            .subspan(ghost.first_pair, ghost.end_pair - ghost.first_pair);
     }
     /// Finds the ghosts' pairs in `list` again: call after it changed.
     void list_changed(const PairList& list);
@@ -148,7 +150,7 @@ private:
     std::vector<double> weight_{1.0};  // per thread: its part of the work, by its speed
     std::vector<int> first_slab_{0, 0};  // per thread, then the slab count
     std::vector<std::vector<Visit>> plans_{{}};  // per thread
-    std::vector<std::vector<ListedPair>> cross_pairs_{{}};  // per thread
+    std::vector<std::vector<ListedPair>> cross_pairs_{{}};  // per thread, for its ghost visits
     std::vector<Visit> solo_plan_;  // every slab, for a thread alone in a smaller team
     std::vector<std::vector<int>> readers_{{}};  // per thread: the threads within m of its run
     mutable std::vector<Flag> done_{1};  // per thread

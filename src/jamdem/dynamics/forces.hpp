@@ -108,11 +108,9 @@ public:
     void forces(const ForceSchedule& schedule, const ForceSchedule::Share& share) const {
         const ForceSchedule::ParticleRange own = schedule.particles_of(share);
         const ForceSchedule::ParticleRange everyone{0, schedule.slab_start(schedule.slab_count())};
-        const std::vector<ForceSchedule::ListedPair>& pairs =
-            share.thread >= 0 ? schedule.cross_pairs(share) : no_pairs_;
         schedule.run(share, [&](const ForceSchedule::Visit& v) {
             if (v.role == SlabRole::ghost) {
-                ghost_pairs(pairs.data() + v.first_pair, pairs.data() + v.end_pair);
+                ghost_pairs(schedule, share, v);
             } else {
                 particles<PairMode::forces>(schedule.slab_start(v.slab),
                                             schedule.slab_start(v.slab + 1),
@@ -126,8 +124,9 @@ public:
     /// thread border get the same bits (the thread-count determinism tests hold the two
     /// equal); one helper for both made the one-thread step 3–4 % slower (GCC 12). Not inlined,
     /// so that the plain loop keeps its code.
-    [[gnu::noinline]] void ghost_pairs(const ForceSchedule::ListedPair* first,
-                                       const ForceSchedule::ListedPair* end) const {
+    [[gnu::noinline]] void ghost_pairs(const ForceSchedule& schedule,
+                                       const ForceSchedule::Share& share,
+                                       const ForceSchedule::Visit& ghost) const {
         const Law law = law_;
         const double strain_rate = strain_rate_;
         const Vec3* const position = position_;
@@ -138,8 +137,8 @@ public:
         const std::uint8_t* const image = image_;
         const std::array<Vec3, 27> shift = shift_;
         Vec3* const force = force_;
-        for (const ForceSchedule::ListedPair* p = first; p != end; ++p) {
-            const Index i = p->i, k = p->k;
+        for (const ForceSchedule::ListedPair& p : schedule.ghost_pairs(share, ghost)) {
+            const Index i = p.i, k = p.k;
             const Index j = neighbors[k];
             const Vec3 d = position[i] - position[j] + shift[image[k]];
             const double sum_radii = radius[i] + radius[j];
@@ -156,7 +155,6 @@ public:
     }
 
 private:
-    static inline const std::vector<ForceSchedule::ListedPair> no_pairs_{};
     const Law& law_;
     const ContactTable& table_;
     double strain_rate_;

@@ -46,6 +46,14 @@ void Simulation::rebuild_neighbors() {
                   params_.threads);
 }
 
+inline void Simulation::refresh_neighbors() {
+    if (neighbors_.refresh(particles_, box_)) {
+        schedule_.list_changed(neighbors_.pairs());  // a refilter changes the ghost pairs
+    } else {
+        rebuild_neighbors();
+    }
+}
+
 void Simulation::evaluate_forces(double strain_rate) {
     compute_forces(model_, box_, strain_rate, params_.drag, neighbors_.pairs(), particles_,
                    schedule_);
@@ -90,13 +98,7 @@ ForceSchedule::Share Simulation::check_list_in_team(int thread, int team,
     for (int t = 0; t < team; ++t) moved.merge(moved_[static_cast<std::size_t>(t)]);
     if (moved.first + moved.second >= budget) {  // the same answer on every thread
 #pragma omp single
-        {
-            if (neighbors_.refresh(particles_, box_)) {
-                schedule_.list_changed(neighbors_.pairs());
-            } else {
-                rebuild_neighbors();
-            }
-        }
+        refresh_neighbors();
     }
     return schedule_.share(thread, team);  // a rebuild re-sorts the particles
 }
@@ -131,11 +133,7 @@ void Simulation::step(double strain_rate) {
 void Simulation::deform(double factor) {
     deform_affinely(box_, particles_.position, factor);
     for (auto& v : particles_.velocity) v = {};
-    if (neighbors_.refresh(particles_, box_)) {
-        schedule_.list_changed(neighbors_.pairs());
-    } else {
-        rebuild_neighbors();
-    }
+    refresh_neighbors();
     strain_rate_ = 0.0;
     evaluate_forces(0.0);
 }

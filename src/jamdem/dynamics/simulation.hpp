@@ -103,6 +103,11 @@ public:
 
 private:
     void evaluate_forces(double strain_rate);
+    // Keeps the pair list complete after the particles or the box moved: a refilter (and the
+    // schedule's ghost pairs found again) or, if that cannot, a rebuild.
+    // Inlined: as a call inside the step's team it made the one-thread step 5 % slower
+    // (GCC 12's code for the pair loop changes with its surroundings).
+    [[gnu::always_inline]] inline void refresh_neighbors();
     LargestDisplacements kick_and_drift(ForceSchedule::ParticleRange range, double dt,
                                         double scale);
     void kick(ForceSchedule::ParticleRange range, double dt);
