@@ -54,6 +54,26 @@ TEST(Determinism, ThreadCountDoesNotChangeABit) {
     }
 }
 
+// A step leaves its last half kick to the next step's first pass; reading the state applies it
+// there and then. Either way each velocity gets the same two additions: reading between the
+// steps (here every 7th) must not change a bit, with one thread or two.
+TEST(Determinism, ReadingTheStateBetweenStepsDoesNotChangeABit) {
+    for (int threads : {1, 2}) {
+        const Simulation straight = compressed(4, threads, 2000, 700, -500.0);
+        Simulation read = compressed(4, threads, 2000, 0);
+        double kinetic = 0.0;
+        for (int step = 1; step <= 700; ++step) {
+            read.step(-500.0);
+            if (step % 7 == 0) kinetic += read.observe().kinetic_energy;
+        }
+        ASSERT_GT(kinetic, 0.0);
+        EXPECT_TRUE(bit_identical(straight.particles().position, read.particles().position))
+            << threads << " threads";
+        EXPECT_TRUE(bit_identical(straight.particles().velocity, read.particles().velocity))
+            << threads << " threads";
+    }
+}
+
 // FIRE takes its sums (power, |v|², |F|²) per slab, then over the slabs in order. A jammed
 // packing (an affine jump to φ = 0.72), minimised for 1500 steps with several list refreshes.
 TEST(Determinism, MinimisationThreadCountDoesNotChangeABit) {

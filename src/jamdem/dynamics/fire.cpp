@@ -53,6 +53,7 @@ MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
     std::uint64_t positive = 0;
 
     for (auto& v : particles_.velocity) v = {};
+    kick_pending_ = false;  // from rest
     strain_rate_ = 0.0;
     compute_forces(elastic, box_, 0.0, 0.0, neighbors_.pairs(), particles_, schedule_);
 

@@ -1,7 +1,6 @@
 #include "jamdem/dynamics/force_schedule.hpp"
 
 #include <algorithm>
-#include <thread>
 
 namespace jamdem {
 
@@ -12,9 +11,6 @@ void ForceSchedule::set(std::vector<Index> slab_starts, int classes, const PairL
     reach_ = (classes - 1) / 2;
     threads_ = threads;
     const int slabs = slab_count();
-    if (static_cast<int>(done_.size()) != threads) {
-        done_ = std::vector<Flag>(static_cast<std::size_t>(threads));
-    }
     cost_before_.resize(static_cast<std::size_t>(slabs) + 1);
     for (int s = 0; s <= slabs; ++s) {
         const Index first = slab_start(s);
@@ -51,23 +47,10 @@ void ForceSchedule::assign_runs(const PairList& list) {
         }
         first_slab_[static_cast<std::size_t>(t)] = slab;
     }
-    auto owner = [&](int s) {
-        return static_cast<int>(std::upper_bound(first_slab_.begin(), first_slab_.end() - 1, s) -
-                                first_slab_.begin()) - 1;
-    };
     plans_.resize(static_cast<std::size_t>(threads_));
-    readers_.assign(static_cast<std::size_t>(threads_), {});
     for (int t = 0; t < threads_; ++t) {
         const auto ut = static_cast<std::size_t>(t);
         plans_[ut] = plan(first_slab_[ut], first_slab_[ut + 1]);
-        // Slabs within m are symmetric: the owners of t's ghosts read t's particles.
-        for (const Visit& v : plans_[ut]) {
-            const int reader = owner(v.slab);
-            std::vector<int>& r = readers_[ut];
-            if (v.role == SlabRole::ghost && std::find(r.begin(), r.end(), reader) == r.end()) {
-                r.push_back(reader);
-            }
-        }
     }
     list_changed(list);
 }
@@ -120,7 +103,6 @@ std::vector<ForceSchedule::Visit> ForceSchedule::plan(int first, int last) const
 }
 
 void ForceSchedule::begin_pass(const PairList& list) {
-    ++pass_;
     if (threads_ == 1 || ++passes_since_balance_ < kPassesPerBalance) return;
     passes_since_balance_ = 0;
     // A thread's speed: the cost of its run per second of its work. The new weights go half
@@ -153,17 +135,6 @@ const std::vector<ForceSchedule::Visit>& ForceSchedule::plan_of(const Share& sha
     if (share.thread >= 0) return plans_[static_cast<std::size_t>(share.thread)];
     static const std::vector<Visit> none;
     return share.first == share.last ? none : solo_plan_;
-}
-
-void ForceSchedule::wait_for_borders(const Share& share) const {
-    if (share.thread < 0) return;
-    for (int reader : readers_[static_cast<std::size_t>(share.thread)]) {
-        const std::atomic<std::uint64_t>& flag = done_[static_cast<std::size_t>(reader)].pass;
-        // Spin: the other thread is near the end of its pass. Yield if it is not running.
-        for (int spins = 0; flag.load(std::memory_order_acquire) != pass_; ++spins) {
-            if (spins > 4096) std::this_thread::yield();
-        }
-    }
 }
 
 }  // namespace jamdem

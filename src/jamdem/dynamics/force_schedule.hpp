@@ -11,11 +11,10 @@
 /// or the runs change, list_changed). A pair across a thread border
 /// is evaluated on both sides, identically; every force receives its terms in the one-thread
 /// order whatever the number of threads, so results are bit-identical, and no force cache line
-/// ever changes core. The pass needs no waits: only the half kick after it, which changes
-/// velocities that the neighbouring threads read, waits for them (wait_for_borders).
+/// ever changes core. The pass needs no waits; the team's end, before the next step's kick,
+/// keeps the velocities and positions that other threads read from changing under them.
 /// Since the runs do not change a bit, they follow the threads' measured speed: on a shared
 /// host one core may run at two thirds of the other's pace for seconds at a time.
-#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <span>
@@ -70,20 +69,13 @@ public:
         add_work(share, Clock::now() - start);
     }
     /// A thread's force pass: slab(visit) for its own slabs and their ghosts, in the
-    /// schedule's order, timed as its own work; then marks the thread's pass done.
+    /// schedule's order, timed as its own work.
     template <class SlabFn>
     void run(const Share& share, SlabFn&& slab) const {
         timed(share, [&] {
             for (const Visit& v : plan_of(share)) slab(v);
         });
-        if (share.thread >= 0) {
-            done_[static_cast<std::size_t>(share.thread)].pass.store(pass_,
-                                                                     std::memory_order_release);
-        }
     }
-    /// Waits until the threads that read the share's particles in this pass (those owning
-    /// slabs within m of it) have finished it, so that the share's velocities may change.
-    void wait_for_borders(const Share& share) const;
 
     /// A slab as a thread's pass takes it.
     struct Visit {
@@ -117,17 +109,6 @@ public:
     static constexpr int kPassesPerBalance = 128;
 
 private:
-    // One per thread, alone in its cache line: the pass it last finished.
-    struct alignas(64) Flag {
-        std::atomic<std::uint64_t> pass{0};
-        Flag() = default;
-        // A copied schedule starts without finished passes.
-        Flag(const Flag&) : pass(0) {}
-        Flag& operator=(const Flag&) {
-            pass.store(0);
-            return *this;
-        }
-    };
     void add_work(const Share& share, Clock::duration work) const {
         if (share.thread >= 0) busy_[static_cast<std::size_t>(share.thread)].time += work;
     }
@@ -152,10 +133,7 @@ private:
     std::vector<std::vector<Visit>> plans_{{}};  // per thread
     std::vector<std::vector<ListedPair>> cross_pairs_{{}};  // per thread, for its ghost visits
     std::vector<Visit> solo_plan_;  // every slab, for a thread alone in a smaller team
-    std::vector<std::vector<int>> readers_{{}};  // per thread: the threads within m of its run
-    mutable std::vector<Flag> done_{1};  // per thread
     mutable std::vector<Busy> busy_{1};
-    std::uint64_t pass_ = 0;
     int passes_since_balance_ = 0;
 };
 

@@ -104,8 +104,10 @@ public:
     }
 
     /// One thread's force pass, after the forces of its particles were zeroed: its slabs and
-    /// their ghosts in the schedule's order (dynamics/force_schedule.hpp).
-    void forces(const ForceSchedule& schedule, const ForceSchedule::Share& share) const {
+    /// their ghosts in the schedule's order (dynamics/force_schedule.hpp). Inlined: called out
+    /// of line from the step's team, the one-thread step ran 15 % slower (GCC 12).
+    [[gnu::always_inline]] void forces(const ForceSchedule& schedule,
+                                       const ForceSchedule::Share& share) const {
         const ForceSchedule::ParticleRange own = schedule.particles_of(share);
         const ForceSchedule::ParticleRange everyone{0, schedule.slab_start(schedule.slab_count())};
         schedule.run(share, [&](const ForceSchedule::Visit& v) {

@@ -7,6 +7,13 @@
 
 namespace jamdem {
 
+namespace {
+
+// How far ahead the integrator requests a particle's lines [particles; ~12 lines of an array].
+constexpr Index kPrefetchAhead = 32;
+
+}  // namespace
+
 Simulation::Simulation(Particles particles, PeriodicBox box, ContactModel model,
                        SimulationParams params)
     : particles_(std::move(particles)),
@@ -59,10 +66,11 @@ void Simulation::evaluate_forces(double strain_rate) {
                    schedule_);
 }
 
-// One thread's particles at the start of a step: half kick, drift, affine scaling (by exactly 1
-// at rest), forces cleared for the pass. Returns their two largest moves since the inner list.
+// One thread's particles at the start of a step: the last half kick of the step before if it
+// is still pending, the half kick, drift, affine scaling (by exactly 1 at rest), forces cleared
+// for the pass. Returns their two largest moves since the inner list.
 LargestDisplacements Simulation::kick_and_drift(ForceSchedule::ParticleRange range, double dt,
-                                               double scale) {
+                                               double scale, bool settle) {
     Vec3* const velocity = particles_.velocity.data();
     Vec3* const position = particles_.position.data();
     Vec3* const force = particles_.force.data();
@@ -70,6 +78,14 @@ LargestDisplacements Simulation::kick_and_drift(ForceSchedule::ParticleRange ran
     const double half = 0.5 * dt;
     LargestDisplacements moved;
     for (Index i = range.first; i < range.end; ++i) {
+        // A border particle's lines were read by a neighbouring thread's force pass: asking
+        // for them writable ahead of the stores lets the invalidations overlap.
+        if (i + kPrefetchAhead < range.end) {
+            __builtin_prefetch(&velocity[i + kPrefetchAhead], 1);
+            __builtin_prefetch(&position[i + kPrefetchAhead], 1);
+        }
+        // Two additions, as two separate half kicks would round them.
+        if (settle) velocity[i] += force[i] * (half * inv_mass[i]);
         velocity[i] += force[i] * (half * inv_mass[i]);
         position[i] = (position[i] + velocity[i] * dt) * scale;
         force[i] = {};
@@ -79,14 +95,16 @@ LargestDisplacements Simulation::kick_and_drift(ForceSchedule::ParticleRange ran
     return moved;
 }
 
-void Simulation::kick(ForceSchedule::ParticleRange range, double dt) {
+void Simulation::settle_kick() const {
+    if (!kick_pending_) return;
     Vec3* const velocity = particles_.velocity.data();
     const Vec3* const force = particles_.force.data();
     const double* const inv_mass = particles_.inv_mass.data();
-    const double half = 0.5 * dt;
-    for (Index i = range.first; i < range.end; ++i) {
+    const double half = 0.5 * params_.time_step;
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
         velocity[i] += force[i] * (half * inv_mass[i]);
     }
+    kick_pending_ = false;
 }
 
 ForceSchedule::Share Simulation::check_list_in_team(int thread, int team,
@@ -111,21 +129,24 @@ void Simulation::step(double strain_rate) {
     // Taken before the team starts: a refilter in it changes the reference.
     const double budget = neighbors_.inner_budget(box_);
     // One team for the whole step: each thread kicks, drifts and clears the forces of the
-    // particles of its own slabs, the list check is the only barrier, the force pass writes
-    // only the thread's own forces, and the last half kick waits only for the neighbouring
-    // threads to finish reading the velocities it changes (dynamics/force_schedule.hpp).
+    // particles of its own slabs, the list check is the only barrier inside, and the force
+    // pass writes only the thread's own forces (dynamics/force_schedule.hpp). The step's last
+    // half kick is left to the next step's first pass (or to settle_kick()): the team's end
+    // is then the only wait before velocities change that other threads read, and the
+    // velocities are swept once per step instead of twice.
+    const bool settle = kick_pending_;
     run_team(model_, params_.threads, [&](const auto& law, int thread, int team) {
         const ForceSchedule::Share mine = schedule_.share(thread, team);
         LargestDisplacements moved;
-        schedule_.timed(mine,
-                        [&] { moved = kick_and_drift(schedule_.particles_of(mine), dt, scale); });
+        schedule_.timed(mine, [&] {
+            moved = kick_and_drift(schedule_.particles_of(mine), dt, scale, settle);
+        });
         const ForceSchedule::Share share = check_list_in_team(thread, team, moved, budget);
         const PairKernel kernel(law, model_.table, box_, strain_rate, params_.drag,
                                 neighbors_.pairs(), particles_, particles_.force.data());
         kernel.forces(schedule_, share);
-        schedule_.wait_for_borders(share);
-        schedule_.timed(share, [&] { kick(schedule_.particles_of(share), dt); });
     });
+    kick_pending_ = true;
     strain_rate_ = strain_rate;
     ++step_count_;
 }
@@ -133,6 +154,7 @@ void Simulation::step(double strain_rate) {
 void Simulation::deform(double factor) {
     deform_affinely(box_, particles_.position, factor);
     for (auto& v : particles_.velocity) v = {};
+    kick_pending_ = false;  // at rest
     refresh_neighbors();
     strain_rate_ = 0.0;
     evaluate_forces(0.0);
@@ -142,7 +164,13 @@ void Simulation::run(std::uint64_t steps, double strain_rate) {
     for (std::uint64_t s = 0; s < steps; ++s) step(strain_rate);
 }
 
+const Particles& Simulation::particles() const {
+    settle_kick();
+    return particles_;
+}
+
 double Simulation::kinetic_energy() const {
+    settle_kick();
     double e = 0.0;
     for (std::size_t i = 0; i < particles_.size(); ++i) {
         e += norm2(particles_.velocity[i]) / particles_.inv_mass[i];
@@ -151,6 +179,7 @@ double Simulation::kinetic_energy() const {
 }
 
 Observables Simulation::observe() const {
+    settle_kick();  // the dashpots' part of the pressure takes the full-step velocities
     const ForceTotals t = measure_contacts(model_, box_, strain_rate_, neighbors_.pairs(),
                                            particles_);
     Observables o;

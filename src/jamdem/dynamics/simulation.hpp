@@ -10,7 +10,10 @@
 /// lie outside the box by less than the skin (wrap it with box().wrap() to output it). It does
 /// not decide the time step: the caller passes a checked one. With threads, one OpenMP team
 /// runs a whole step: each thread integrates the particles of its slabs, and the list check
-/// is the one barrier (dynamics/force_schedule.hpp).
+/// is the one barrier (dynamics/force_schedule.hpp). A step leaves its last half kick pending
+/// and the next step applies it in its first pass, addition for addition as separate kicks
+/// would (one sweep of the velocities per step); whatever reads the velocities (particles(),
+/// observe(), state(), ...) applies it first, so it is never seen and never changes a bit.
 #include <cstdint>
 
 #include "jamdem/dynamics/forces.hpp"
@@ -78,7 +81,8 @@ public:
     /// one team per FIRE step, its sums taken per slab, so results do not depend on them.
     MinimizeResult minimize(const MinimizeSettings& settings);
 
-    const Particles& particles() const { return particles_; }
+    /// The particles at the last full step (this applies a pending half kick, see step()).
+    const Particles& particles() const;
     const PeriodicBox& box() const { return box_; }
     const ContactModel& model() const { return model_; }
     const SimulationParams& params() const { return params_; }
@@ -93,10 +97,10 @@ public:
 
     /// Wraps positions, sorts particles spatially and rebuilds the Verlet list now.
     void rebuild_neighbors();
-    SimulationState state() const { return {particles_, box_, step_count_, strain_rate_}; }
+    SimulationState state() const { return {particles(), box_, step_count_, strain_rate_}; }
     /// The particles with positions wrapped into the box, for analysis and output.
     Snapshot snapshot() const {
-        Snapshot s{particles_, box_};
+        Snapshot s{particles(), box_};
         for (auto& r : s.particles.position) r = box_.wrap(r);
         return s;
     }
@@ -109,15 +113,17 @@ private:
     // (GCC 12's code for the pair loop changes with its surroundings).
     [[gnu::always_inline]] inline void refresh_neighbors();
     LargestDisplacements kick_and_drift(ForceSchedule::ParticleRange range, double dt,
-                                        double scale);
-    void kick(ForceSchedule::ParticleRange range, double dt);
+                                        double scale, bool settle);
+    // Applies the last step's pending half kick: velocities at the full step. Const, as the
+    // state it shows does not change (particles_ is mutable for it alone).
+    void settle_kick() const;
     // Called by every thread of a team with the two largest displacements of its particles:
     // one barrier, then a refilter or rebuild on one thread if the merged two spend `budget`.
     // Returns the thread's share of the (possibly new) slabs.
     ForceSchedule::Share check_list_in_team(int thread, int team,
                                             const LargestDisplacements& mine, double budget);
 
-    Particles particles_;
+    mutable Particles particles_;
     PeriodicBox box_;
     ContactModel model_;
     SimulationParams params_;
@@ -127,6 +133,7 @@ private:
     double solid_volume_ = 0.0;
     std::uint64_t step_count_ = 0;
     double strain_rate_ = 0.0;  // of the last step
+    mutable bool kick_pending_ = false;  // the last step's second half kick is not applied yet
 };
 
 }  // namespace jamdem
