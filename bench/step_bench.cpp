@@ -138,9 +138,9 @@ void peer_scaling(benchmark::State& state, char name, double size_ratio) {
 // the ratio of their median block times. They follow the same trajectory bit for bit. A third
 // turn runs two more one-thread copies at once, one per core, sharing nothing: `ceiling`, twice
 // the one-thread time over theirs, is what two threads could reach on the host in those
-// minutes (2 when its cores run at one speed and do not slow each other). Each of those two
-// copies is also timed alone: `speedup_over_faster_core` compares the two-thread copy with the
-// faster of them (the one-thread copy may run on the slower core), `core_ratio` is their
+// minutes (2 when its cores run at one speed and do not slow each other), the time of a turn
+// being its slower copy's. `speedup_over_faster_core` compares the two-thread copy with the
+// faster of the two (the one-thread copy may run on the slower core), `core_ratio` is their
 // ratio (1 when the host runs both cores at one pace).
 void thread_speedup(benchmark::State& state, char name, double size_ratio) {
     constexpr int kBlock = 200;
@@ -159,7 +159,7 @@ void thread_speedup(benchmark::State& state, char name, double size_ratio) {
     // would first share the caller's core until the scheduler moves it.
     std::barrier turn(2);
     bool stop = false;
-    std::vector<double> t1, t2, apart, t_left, t_right;
+    std::vector<double> t1, t2, t_left, t_right;
     std::thread other([&] {
         for (;;) {
             turn.arrive_and_wait();
@@ -171,11 +171,9 @@ void thread_speedup(benchmark::State& state, char name, double size_ratio) {
     for (auto _ : state) {
         t1.push_back(seconds([&] { one.run(kBlock); }));
         t2.push_back(seconds([&] { two.run(kBlock); }));
-        apart.push_back(seconds([&] {
-            turn.arrive_and_wait();
-            t_left.push_back(seconds([&] { left.run(kBlock); }));
-            turn.arrive_and_wait();
-        }));
+        turn.arrive_and_wait();
+        t_left.push_back(seconds([&] { left.run(kBlock); }));
+        turn.arrive_and_wait();
     }
     stop = true;
     turn.arrive_and_wait();
@@ -187,7 +185,9 @@ void thread_speedup(benchmark::State& state, char name, double size_ratio) {
     state.counters["ms_1_thread"] = 1e3 * median(t1) / kBlock;
     state.counters["ms_2_threads"] = 1e3 * median(t2) / kBlock;
     state.counters["speedup"] = median(t1) / median(t2);
-    state.counters["ceiling"] = 2.0 * median(t1) / median(apart);
+    std::vector<double> slower(t_left.size());
+    for (std::size_t b = 0; b < slower.size(); ++b) slower[b] = std::max(t_left[b], t_right[b]);
+    state.counters["ceiling"] = 2.0 * median(t1) / median(slower);
     const double faster = std::min(median(t_left), median(t_right));
     state.counters["speedup_over_faster_core"] = faster / median(t2);
     state.counters["core_ratio"] = std::max(median(t_left), median(t_right)) / faster;

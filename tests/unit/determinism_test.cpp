@@ -56,7 +56,9 @@ TEST(Determinism, ThreadCountDoesNotChangeABit) {
 
 // A step leaves its last half kick to the next step's first pass; reading the state applies it
 // there and then. Either way each velocity gets the same two additions: reading between the
-// steps (here every 7th) must not change a bit, with one thread or two.
+// steps (here every 7th) must not change a bit, with one thread or two. (That what is read is
+// the full step's state, Conservation.EnergyFluctuationShrinksFourfoldPerHalvingOfDt holds:
+// half-step velocities would make the energy's error first order in dt.)
 TEST(Determinism, ReadingTheStateBetweenStepsDoesNotChangeABit) {
     for (int threads : {1, 2}) {
         const Simulation straight = compressed(4, threads, 2000, 700, -500.0);

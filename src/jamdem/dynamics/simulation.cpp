@@ -12,6 +12,12 @@ namespace {
 // How far ahead the integrator requests a particle's lines [particles; ~12 lines of an array].
 constexpr Index kPrefetchAhead = 32;
 
+// Half a kick of one particle, v += ½ dt F/m: one expression for the step's pass and for a
+// pending kick applied later, so that both round alike.
+inline void half_kick(Vec3& velocity, const Vec3& force, double half_dt, double inv_mass) {
+    velocity += force * (half_dt * inv_mass);
+}
+
 }  // namespace
 
 Simulation::Simulation(Particles particles, PeriodicBox box, ContactModel model,
@@ -85,8 +91,8 @@ LargestDisplacements Simulation::kick_and_drift(ForceSchedule::ParticleRange ran
             __builtin_prefetch(&position[i + kPrefetchAhead], 1);
         }
         // Two additions, as two separate half kicks would round them.
-        if (settle) velocity[i] += force[i] * (half * inv_mass[i]);
-        velocity[i] += force[i] * (half * inv_mass[i]);
+        if (settle) half_kick(velocity[i], force[i], half, inv_mass[i]);
+        half_kick(velocity[i], force[i], half, inv_mass[i]);
         position[i] = (position[i] + velocity[i] * dt) * scale;
         force[i] = {};
         const double u2 = neighbors_.inner_displacement2(i, position[i], box_);
@@ -102,7 +108,7 @@ void Simulation::settle_kick() const {
     const double* const inv_mass = particles_.inv_mass.data();
     const double half = 0.5 * params_.time_step;
     for (std::size_t i = 0; i < particles_.size(); ++i) {
-        velocity[i] += force[i] * (half * inv_mass[i]);
+        half_kick(velocity[i], force[i], half, inv_mass[i]);
     }
     kick_pending_ = false;
 }
