@@ -19,7 +19,6 @@ find_package(ZLIB REQUIRED)
 find_package(tomlplusplus CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
-find_package(OpenMP REQUIRED COMPONENTS CXX)
 # MPI is optional: with it, `mpirun -np K jamdem sweep ...` spreads the points over ranks.
 find_package(MPI COMPONENTS CXX)
 

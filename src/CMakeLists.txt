@@ -7,6 +7,7 @@ add_library(jamdem_core
   jamdem/analysis/state_analysis.cpp
   jamdem/io/analysis_report.cpp
   jamdem/contact/regime.cpp
+  jamdem/core/thread_team.cpp
   jamdem/dynamics/fire.cpp
   jamdem/dynamics/force_schedule.cpp
   jamdem/dynamics/simulation.cpp
@@ -31,7 +32,7 @@ target_include_directories(jamdem_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(jamdem_core PUBLIC fmt::fmt PRIVATE ZLIB::ZLIB tomlplusplus::tomlplusplus
-  nlohmann_json::nlohmann_json Threads::Threads)
-target_link_libraries(jamdem_core PUBLIC jamdem_flags OpenMP::OpenMP_CXX)
+  nlohmann_json::nlohmann_json)
+target_link_libraries(jamdem_core PUBLIC jamdem_flags Threads::Threads)
 # io/analysis_report.hpp returns nlohmann::json, so its users need the headers too.
 target_link_libraries(jamdem_core PUBLIC nlohmann_json::nlohmann_json)

@@ -16,6 +16,7 @@ add_executable(jamdem_tests
   unit/lammps_data_test.cpp
   unit/lammps_dump_test.cpp
   unit/regime_test.cpp
+  unit/thread_team_test.cpp
 )
 target_include_directories(jamdem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(jamdem_tests PRIVATE

@@ -52,7 +52,8 @@ TEST_P(SystemDerivatives, ForceOnEachParticleIsMinusEnergyGradient) {
     Particles with_forces = s.particles;
     ForceSchedule one_slab;
     one_slab.set({0, static_cast<Index>(with_forces.size())}, 1, list, 1);
-    compute_forces(m, s.box, 0.0, 0.0, list, with_forces, one_slab);
+    ThreadTeam alone;
+    compute_forces(m, s.box, 0.0, 0.0, list, with_forces, one_slab, alone);
     const double h = 1e-9;
     for (Index i = 0; i < 300; i += 37) {
         for (int axis = 0; axis < 3; ++axis) {

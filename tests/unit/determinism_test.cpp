@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <thread>
 
 #include "jamdem/contact/regime.hpp"
 #include "jamdem/dynamics/simulation.hpp"
@@ -94,17 +95,42 @@ TEST(Determinism, MinimisationThreadCountDoesNotChangeABit) {
     }
 }
 
-// OpenMP grants one thread inside another parallel region (nesting is off): the schedule then
-// runs every slab on that thread, in the same order, and the trajectory keeps every bit.
-TEST(Determinism, AGrantedTeamSmallerThanAskedDoesNotChangeABit) {
+// Two two-thread runs and a three-thread run at once, on more threads than the machine has
+// cores (as with sweep --jobs and dynamics.threads together): the threads of a team are then
+// descheduled in turn, and the trajectories keep every bit.
+TEST(Determinism, RunsOnMoreThreadsThanCoresDoNotChangeABit) {
     const Simulation one = compressed(9, 1, 6000, 200, -200.0);
-    std::vector<Vec3> nested;
-#pragma omp parallel num_threads(2)
-    {
-#pragma omp single
-        nested = compressed(9, 2, 6000, 200, -200.0).particles().position;
+    std::vector<std::vector<Vec3>> positions(3);
+    std::vector<std::thread> runs;
+    for (int r = 0; r < 3; ++r) {
+        runs.emplace_back([&positions, r] {
+            positions[static_cast<std::size_t>(r)] =
+                compressed(9, r == 2 ? 3 : 2, 6000, 200, -200.0).particles().position;
+        });
     }
-    EXPECT_TRUE(bit_identical(one.particles().position, nested));
+    for (std::thread& r : runs) r.join();
+    for (int r = 0; r < 3; ++r) {
+        EXPECT_TRUE(bit_identical(one.particles().position, positions[static_cast<std::size_t>(r)]))
+            << "run " << r;
+    }
+}
+
+// A list rebuild inside a step's team can fail (here the box, compressed far too fast, becomes
+// smaller than twice the list's reach): the error reaches the caller as with one thread, with
+// the same message, instead of ending the program from inside the team.
+TEST(Determinism, AListErrorInsideATeamReachesTheCallerAsWithOneThread) {
+    auto error_of = [](int threads) {
+        Simulation sim = compressed(3, threads, 300, 0);
+        try {
+            for (int step = 0; step < 100000; ++step) sim.step(-2e5);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    const std::string one = error_of(1);
+    EXPECT_NE(one.find("is too small"), std::string::npos) << one;
+    EXPECT_EQ(error_of(2), one);
 }
 
 // Slabs 2m + 1 apart must never share a listed pair, or threads would race on a force. Checked

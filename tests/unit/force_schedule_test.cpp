@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <vector>
 
-#include <omp.h>
-
+#include "jamdem/core/thread_team.hpp"
 #include "jamdem/dynamics/force_schedule.hpp"
 
 namespace jamdem {
@@ -31,7 +30,7 @@ TEST(ForceSchedule, SharesAreContiguousAndBalancedByPairs) {
         schedule.set(t.starts, 5, t.list, threads);
         int next = 0;
         for (int thread = 0; thread < threads; ++thread) {
-            const ForceSchedule::Share share = schedule.share(thread, threads);
+            const ForceSchedule::Share share = schedule.share(thread);
             EXPECT_EQ(share.first, next) << threads << " threads";
             next = share.last;
             // Each slab costs about 10 particles + 30 pairs: a share is within a slab of 1/T.
@@ -43,17 +42,6 @@ TEST(ForceSchedule, SharesAreContiguousAndBalancedByPairs) {
     }
 }
 
-TEST(ForceSchedule, ATeamSmallerThanPlannedRunsEverySlabOnItsFirstThread) {
-    const TwentySlabs t;
-    ForceSchedule schedule;
-    schedule.set(t.starts, 5, t.list, 4);
-    const ForceSchedule::Share first = schedule.share(0, 2);
-    EXPECT_EQ(first.first, 0);
-    EXPECT_EQ(first.last, 20);
-    const ForceSchedule::Share second = schedule.share(1, 2);
-    EXPECT_EQ(second.first, second.last);
-}
-
 // Work that takes `factor` times longer on a slow thread, as on a host whose cores run at
 // different speeds.
 void slab_work(int slab, double factor) {
@@ -61,8 +49,8 @@ void slab_work(int slab, double factor) {
     for (int k = 0; k < static_cast<int>(2000 * factor) * (slab % 3 + 1); ++k) work = work + k;
 }
 
-int slabs_of(const ForceSchedule& schedule, int thread, int team) {
-    const ForceSchedule::Share share = schedule.share(thread, team);
+int slabs_of(const ForceSchedule& schedule, int thread) {
+    const ForceSchedule::Share share = schedule.share(thread);
     return share.last - share.first;
 }
 
@@ -70,27 +58,25 @@ TEST(ForceSchedule, RunsMoveToTheFasterThread) {
     const TwentySlabs t;
     ForceSchedule schedule;
     schedule.set(t.starts, 5, t.list, 2);
-    ASSERT_EQ(slabs_of(schedule, 0, 2), 10);
+    ASSERT_EQ(slabs_of(schedule, 0), 10);
+    ThreadTeam team(2);
     for (int pass = 0; pass < 8 * ForceSchedule::kPassesPerBalance; ++pass) {
         schedule.begin_pass(t.list);
-#pragma omp parallel num_threads(2)
-        {
-            const int thread = omp_get_thread_num();
-            const ForceSchedule::Share share = schedule.share(thread, omp_get_num_threads());
-            schedule.run(share, [&](const ForceSchedule::Visit& v) {
+        team.run([&](int thread) {
+            schedule.run(schedule.share(thread), [&](const ForceSchedule::Visit& v) {
                 if (v.role != SlabRole::ghost) slab_work(v.slab, thread == 1 ? 3.0 : 1.0);
             });
-        }
+        });
     }
     // Thread 1 takes three times longer per slab: balanced, thread 0 would run 15 slabs. Other
     // tests running at once stretch the measured times at random, so only the direction is
     // asserted (a loaded CI run gave 12).
-    EXPECT_GT(slabs_of(schedule, 0, 2), 10);
-    EXPECT_EQ(slabs_of(schedule, 0, 2) + slabs_of(schedule, 1, 2), 20);
+    EXPECT_GT(slabs_of(schedule, 0), 10);
+    EXPECT_EQ(slabs_of(schedule, 0) + slabs_of(schedule, 1), 20);
     // A list rebuild keeps what the schedule learnt of the threads' speeds.
-    const int learnt = slabs_of(schedule, 0, 2);
+    const int learnt = slabs_of(schedule, 0);
     schedule.set(t.starts, 5, t.list, 2);
-    EXPECT_EQ(slabs_of(schedule, 0, 2), learnt);
+    EXPECT_EQ(slabs_of(schedule, 0), learnt);
 }
 
 // Cyclic distance between two of 20 slabs.
@@ -109,24 +95,23 @@ TEST(ForceSchedule, EachThreadTakesItsSlabsAndTheGhostsWithinReachInClassOrder) 
     for (int threads : {1, 2, 3}) {
         ForceSchedule schedule;
         schedule.set(t.starts, 2 * m + 1, t.list, threads);
-        const int first_run = slabs_of(schedule, 0, threads);
+        const int first_run = slabs_of(schedule, 0);
         bool moved = false;
+        ThreadTeam team(threads);
         for (int pass = 0; pass < 3 * ForceSchedule::kPassesPerBalance; ++pass) {
             std::vector<std::vector<ForceSchedule::Visit>> visits(threads);
             std::vector<ForceSchedule::Share> shares(threads);
             schedule.begin_pass(t.list);
-#pragma omp parallel num_threads(threads)
-            {
-                const int thread = omp_get_thread_num();
-                const ForceSchedule::Share share = schedule.share(thread, omp_get_num_threads());
+            team.run([&](int thread) {
+                const ForceSchedule::Share share = schedule.share(thread);
                 shares[thread] = share;
                 const double factor = 0.2 * (1 + thread + pass % 3);
                 schedule.run(share, [&](const ForceSchedule::Visit& v) {
                     visits[thread].push_back(v);
                     if (v.role != SlabRole::ghost) slab_work(v.slab, factor);
                 });
-            }
-            moved = moved || slabs_of(schedule, 0, threads) != first_run;
+            });
+            moved = moved || slabs_of(schedule, 0) != first_run;
             std::vector<int> owners(20, 0);
             for (int thread = 0; thread < threads; ++thread) {
                 const ForceSchedule::Share& share = shares[thread];
@@ -169,25 +154,23 @@ TEST(ForceSchedule, EveryPairIntoAThreadFromAnotherIsOneOfItsGhostPairs) {
     for (int threads : {2, 3}) {
         ForceSchedule schedule;
         schedule.set(t.starts, 5, t.list, threads);
-        const int first_run = slabs_of(schedule, 0, threads);
+        const int first_run = slabs_of(schedule, 0);
         bool moved = false;
+        ThreadTeam team(threads);
         // Thread 1's slabs take four times longer: more than this VM's cores differ in speed
         // (up to 1.8×), so that the runs move whichever core each thread is on.
         for (int pass = 0; pass < 3 * ForceSchedule::kPassesPerBalance; ++pass) {
             schedule.begin_pass(t.list);
-#pragma omp parallel num_threads(threads)
-            {
-                const int thread = omp_get_thread_num();
-                const ForceSchedule::Share share = schedule.share(thread, omp_get_num_threads());
-                schedule.run(share, [&](const ForceSchedule::Visit& v) {
+            team.run([&](int thread) {
+                schedule.run(schedule.share(thread), [&](const ForceSchedule::Visit& v) {
                     if (v.role != SlabRole::ghost) slab_work(v.slab, thread == 1 ? 4.0 : 1.0);
                 });
-            }
-            moved = moved || slabs_of(schedule, 0, threads) != first_run;
+            });
+            moved = moved || slabs_of(schedule, 0) != first_run;
         }
         EXPECT_TRUE(moved) << threads << " threads";
         for (int thread = 0; thread < threads; ++thread) {
-            const ForceSchedule::Share share = schedule.share(thread, threads);
+            const ForceSchedule::Share share = schedule.share(thread);
             const ForceSchedule::ParticleRange own = schedule.particles_of(share);
             std::vector<std::pair<Index, Index>> expected;  // (i, k), sorted
             for (Index i = 0; i < 200; ++i) {

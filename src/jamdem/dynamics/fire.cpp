@@ -55,7 +55,7 @@ MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
     for (auto& v : particles_.velocity) v = {};
     kick_pending_ = false;  // from rest
     strain_rate_ = 0.0;
-    compute_forces(elastic, box_, 0.0, 0.0, neighbors_.pairs(), particles_, schedule_);
+    compute_forces(elastic, box_, 0.0, 0.0, neighbors_.pairs(), particles_, schedule_, team_);
 
     // Sums over particles are taken per slab, then over the slabs in order, so that they do
     // not depend on the thread count (each thread fills the entries of its own slabs).
@@ -90,8 +90,8 @@ MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
         double next_dt = dt, next_alpha = alpha;
         std::uint64_t next_positive = positive;
         const std::size_t rebuilds = neighbors_.rebuild_count();
-        run_team(elastic, params_.threads, [&](const auto& law, int thread, int team) {
-            const ForceSchedule::Share mine = schedule_.share(thread, team);
+        run_team(team_, elastic, [&](const auto& law, int thread) {
+            const ForceSchedule::Share mine = schedule_.share(thread);
             Vec3* const position = particles_.position.data();
             Vec3* const velocity = particles_.velocity.data();
             Vec3* const force = particles_.force.data();
@@ -113,7 +113,7 @@ MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
                 for (Index i = first; i < end; ++i) p += dot(force[i], velocity[i]);
                 power_by_slab[s] = p;
             });
-#pragma omp barrier
+            team_.barrier();
             double step_dt = dt, step_alpha = alpha;
             std::uint64_t step_positive = positive;
             const bool uphill = !(total(power_by_slab) > 0.0);
@@ -143,7 +143,7 @@ MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
                 v2_by_slab[s] = v2;
                 f2_by_slab[s] = f2;
             });
-#pragma omp barrier
+            team_.barrier();
             // Steer the velocity towards the force: v ← (1 − α) v + α |v| F̂.
             const double v2 = total(v2_by_slab), f2 = total(f2_by_slab);
             const double steer = f2 > 0.0 ? step_alpha * std::sqrt(v2 / f2) : 0.0;
@@ -157,16 +157,19 @@ MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
                     if (u2 > moved.second * moved.second) moved.add(std::sqrt(u2));
                 }
             });
-            const ForceSchedule::Share share = check_list_in_team(thread, team, moved, budget);
+            const std::optional<ForceSchedule::Share> share =
+                check_list_in_team(thread, moved, budget);
+            if (!share) return;
             const PairKernel kernel(law, elastic.table, box_, 0.0, 0.0, neighbors_.pairs(),
                                     particles_, particles_.force.data());
-            kernel.forces(schedule_, share);
+            kernel.forces(schedule_, *share);
             if (thread == 0) {
                 next_dt = step_dt;
                 next_alpha = step_alpha;
                 next_positive = step_positive;
             }
         });
+        rethrow_failure();
         if (neighbors_.rebuild_count() != rebuilds) set_inertia();  // a rebuild re-sorts
         dt = next_dt;
         alpha = next_alpha;

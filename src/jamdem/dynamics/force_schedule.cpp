@@ -23,7 +23,6 @@ void ForceSchedule::set(std::vector<Index> slab_starts, int classes, const PairL
     }
     busy_.assign(static_cast<std::size_t>(threads), Busy{});
     passes_since_balance_ = 0;
-    solo_plan_ = plan(0, slabs);
     assign_runs(list);
 }
 
@@ -59,7 +58,7 @@ void ForceSchedule::list_changed(const PairList& list) {
     cross_pairs_.resize(static_cast<std::size_t>(threads_));
     for (int t = 0; t < threads_; ++t) {
         const auto ut = static_cast<std::size_t>(t);
-        const ParticleRange own = particles_of(share(t, threads_));
+        const ParticleRange own = particles_of(share(t));
         std::vector<ListedPair>& pairs = cross_pairs_[ut];
         pairs.clear();
         for (Visit& v : plans_[ut]) {
@@ -109,7 +108,7 @@ void ForceSchedule::begin_pass(const PairList& list) {
     // way towards the speeds, so that one noisy window moves the runs only a little.
     std::vector<double> speed(static_cast<std::size_t>(threads_));
     double total_speed = 0.0;
-    bool all_timed = true;  // a thread without work, or never in a full team, has no speed
+    bool all_timed = true;  // a thread without work has no speed
     for (std::size_t t = 0; t < speed.size(); ++t) {
         const double seconds = std::chrono::duration<double>(busy_[t].time).count();
         const double cost = cost_before(first_slab_[t + 1]) - cost_before(first_slab_[t]);
@@ -125,16 +124,9 @@ void ForceSchedule::begin_pass(const PairList& list) {
     assign_runs(list);
 }
 
-ForceSchedule::Share ForceSchedule::share(int thread, int team) const {
-    if (team != threads_) return thread == 0 ? Share{0, slab_count()} : Share{};
+ForceSchedule::Share ForceSchedule::share(int thread) const {
     return {first_slab_[static_cast<std::size_t>(thread)],
             first_slab_[static_cast<std::size_t>(thread) + 1], thread};
-}
-
-const std::vector<ForceSchedule::Visit>& ForceSchedule::plan_of(const Share& share) const {
-    if (share.thread >= 0) return plans_[static_cast<std::size_t>(share.thread)];
-    static const std::vector<Visit> none;
-    return share.first == share.last ? none : solo_plan_;
 }
 
 }  // namespace jamdem

@@ -37,15 +37,13 @@ public:
     /// count a multiple of it) and the list whose pairs the threads share out.
     void set(std::vector<Index> slab_starts, int classes, const PairList& list, int threads);
 
-    /// Slabs owned by `thread` of a team of `team`: [first, last). A team smaller than the
-    /// schedule's (OpenMP may grant fewer threads, e.g. inside another parallel region) gives
-    /// every slab to its thread 0, which then runs them alone, in the same order.
+    /// Slabs owned by `thread`: [first, last).
     struct Share {
         int first = 0;
         int last = 0;
-        int thread = -1;  // whose speed run() measures; −1 in a smaller team
+        int thread = 0;  // whose speed run() measures
     };
-    Share share(int thread, int team) const;
+    Share share(int thread) const;
     /// First particle of a slab (slab_count() gives N).
     Index slab_start(int slab) const { return slab_starts_[static_cast<std::size_t>(slab)]; }
     /// The particles of a share: [first, end).
@@ -98,7 +96,9 @@ public:
     /// Finds the ghosts' pairs in `list` again: call after it changed.
     void list_changed(const PairList& list);
     /// The visits of a share's pass, in order.
-    const std::vector<Visit>& plan_of(const Share& share) const;
+    const std::vector<Visit>& plan_of(const Share& share) const {
+        return plans_[static_cast<std::size_t>(share.thread)];
+    }
 
     int threads() const { return threads_; }
     int slab_count() const { return static_cast<int>(slab_starts_.size()) - 1; }
@@ -110,7 +110,7 @@ public:
 
 private:
     void add_work(const Share& share, Clock::duration work) const {
-        if (share.thread >= 0) busy_[static_cast<std::size_t>(share.thread)].time += work;
+        busy_[static_cast<std::size_t>(share.thread)].time += work;
     }
     // Work of the slabs before `slab`: their particles plus their listed pairs.
     double cost_before(int slab) const { return cost_before_[static_cast<std::size_t>(slab)]; }
@@ -132,7 +132,6 @@ private:
     std::vector<int> first_slab_{0, 0};  // per thread, then the slab count
     std::vector<std::vector<Visit>> plans_{{}};  // per thread
     std::vector<std::vector<ListedPair>> cross_pairs_{{}};  // per thread, for its ghost visits
-    std::vector<Visit> solo_plan_;  // every slab, for a thread alone in a smaller team
     mutable std::vector<Busy> busy_{1};
     int passes_since_balance_ = 0;
 };

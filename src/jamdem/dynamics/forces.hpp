@@ -11,10 +11,10 @@
 #include <variant>
 #include <vector>
 
-#include <omp.h>
-
 #include "jamdem/contact/contact_law.hpp"
+#include "jamdem/core/error.hpp"
 #include "jamdem/core/flush_denormals.hpp"
+#include "jamdem/core/thread_team.hpp"
 #include "jamdem/dynamics/force_schedule.hpp"
 #include "jamdem/neighbor/pair_list.hpp"
 
@@ -172,35 +172,34 @@ private:
     Vec3* force_;
 };
 
-/// Runs body(law, thread, team) on each thread of one OpenMP team of `threads` (with one thread
-/// no team is started), the contact law of `model` resolved once outside it, with subnormals
-/// flushed (core/flush_denormals.hpp). OpenMP may grant fewer threads than asked
-/// (ForceSchedule::share handles that).
+/// Runs body(law, thread) on each thread of `team`, the contact law of `model` resolved once
+/// outside it, with subnormals flushed (core/flush_denormals.hpp).
 template <class Body>
-void run_team(const ContactModel& model, int threads, Body&& body) {
+void run_team(ThreadTeam& team, const ContactModel& model, Body&& body) {
     std::visit(
         [&](const auto& law) {
-#pragma omp parallel num_threads(threads) if (threads > 1)
-            {
+            team.run([&](int thread) {
                 const ScopedFlushDenormals flush;
-                body(law, omp_get_thread_num(), omp_get_num_threads());
-            }
+                body(law, thread);
+            });
         },
         model.law);
 }
 
-/// Forces for the integrator: F_i = Σ_j contact forces − γ_b v_i, on the schedule's threads.
+/// Forces for the integrator: F_i = Σ_j contact forces − γ_b v_i, on the schedule's threads
+/// (`team` has as many).
 inline void compute_forces(const ContactModel& model, const PeriodicBox& box, double strain_rate,
                            double drag, const PairList& list, Particles& p,
-                           ForceSchedule& schedule) {
+                           ForceSchedule& schedule, ThreadTeam& team) {
+    JAMDEM_ASSERT(team.size() == schedule.threads());
     schedule.begin_pass(list);
     Vec3* const force = p.force.data();
-    run_team(model, schedule.threads(), [&](const auto& law, int thread, int team) {
+    run_team(team, model, [&](const auto& law, int thread) {
         const PairKernel kernel(law, model.table, box, strain_rate, drag, list, p, force);
-        const ForceSchedule::Share share = schedule.share(thread, team);
+        const ForceSchedule::Share share = schedule.share(thread);
         const ForceSchedule::ParticleRange mine = schedule.particles_of(share);
         for (Index i = mine.first; i < mine.end; ++i) force[i] = {};
-#pragma omp barrier
+        team.barrier();
         kernel.forces(schedule, share);
     });
 }

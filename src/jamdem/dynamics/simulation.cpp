@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "jamdem/neighbor/spatial_order.hpp"
 
@@ -27,6 +28,7 @@ Simulation::Simulation(Particles particles, PeriodicBox box, ContactModel model,
       model_(std::move(model)),
       params_(params),
       neighbors_(params.skin),
+      team_(params.threads),
       moved_(static_cast<std::size_t>(params.threads)),
       solid_volume_(solid_volume(particles_)) {
     rebuild_neighbors();
@@ -39,6 +41,7 @@ Simulation::Simulation(SimulationState state, ContactModel model, SimulationPara
       model_(std::move(model)),
       params_(params),
       neighbors_(params.skin),
+      team_(params.threads),
       moved_(static_cast<std::size_t>(params.threads)),
       solid_volume_(solid_volume(particles_)),
       step_count_(state.step_count),
@@ -69,7 +72,7 @@ inline void Simulation::refresh_neighbors() {
 
 void Simulation::evaluate_forces(double strain_rate) {
     compute_forces(model_, box_, strain_rate, params_.drag, neighbors_.pairs(), particles_,
-                   schedule_);
+                   schedule_, team_);
 }
 
 // One thread's particles at the start of a step: the last half kick of the step before if it
@@ -113,18 +116,28 @@ void Simulation::settle_kick() const {
     kick_pending_ = false;
 }
 
-ForceSchedule::Share Simulation::check_list_in_team(int thread, int team,
-                                                    const LargestDisplacements& mine,
-                                                    double budget) {
+std::optional<ForceSchedule::Share> Simulation::check_list_in_team(
+    int thread, const LargestDisplacements& mine, double budget) {
     moved_[static_cast<std::size_t>(thread)] = mine;
-#pragma omp barrier
+    team_.barrier();
     LargestDisplacements moved;
-    for (int t = 0; t < team; ++t) moved.merge(moved_[static_cast<std::size_t>(t)]);
+    for (const LargestDisplacements& m : moved_) moved.merge(m);
     if (moved.first + moved.second >= budget) {  // the same answer on every thread
-#pragma omp single
-        refresh_neighbors();
+        if (thread == 0) {
+            try {
+                refresh_neighbors();
+            } catch (...) {  // e.g. a box shrunk below the list's reach
+                failure_ = std::current_exception();
+            }
+        }
+        team_.barrier();
+        if (failure_) return std::nullopt;
     }
-    return schedule_.share(thread, team);  // a rebuild re-sorts the particles
+    return schedule_.share(thread);  // a rebuild re-sorts the particles
+}
+
+void Simulation::rethrow_failure() {
+    if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
 }
 
 void Simulation::step(double strain_rate) {
@@ -141,17 +154,19 @@ void Simulation::step(double strain_rate) {
     // is then the only wait before velocities change that other threads read, and the
     // velocities are swept once per step instead of twice.
     const bool settle = kick_pending_;
-    run_team(model_, params_.threads, [&](const auto& law, int thread, int team) {
-        const ForceSchedule::Share mine = schedule_.share(thread, team);
+    run_team(team_, model_, [&](const auto& law, int thread) {
+        const ForceSchedule::Share mine = schedule_.share(thread);
         LargestDisplacements moved;
         schedule_.timed(mine, [&] {
             moved = kick_and_drift(schedule_.particles_of(mine), dt, scale, settle);
         });
-        const ForceSchedule::Share share = check_list_in_team(thread, team, moved, budget);
+        const std::optional<ForceSchedule::Share> share = check_list_in_team(thread, moved, budget);
+        if (!share) return;
         const PairKernel kernel(law, model_.table, box_, strain_rate, params_.drag,
                                 neighbors_.pairs(), particles_, particles_.force.data());
-        kernel.forces(schedule_, share);
+        kernel.forces(schedule_, *share);
     });
+    rethrow_failure();
     kick_pending_ = true;
     strain_rate_ = strain_rate;
     ++step_count_;

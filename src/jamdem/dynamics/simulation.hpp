@@ -8,13 +8,15 @@
 /// and reads observables. At every list rebuild positions are wrapped and particles reordered
 /// spatially: index i is not stable across steps, tag[i] is; between rebuilds a position may
 /// lie outside the box by less than the skin (wrap it with box().wrap() to output it). It does
-/// not decide the time step: the caller passes a checked one. With threads, one OpenMP team
-/// runs a whole step: each thread integrates the particles of its slabs, and the list check
+/// not decide the time step: the caller passes a checked one. With threads, its team
+/// (core/thread_team.hpp) runs a whole step: each thread integrates the particles of its slabs, and the list check
 /// is the one barrier (dynamics/force_schedule.hpp). A step leaves its last half kick pending
 /// and the next step applies it in its first pass, addition for addition as separate kicks
 /// would (one sweep of the velocities per step); whatever reads the velocities (particles(),
 /// observe(), state(), ...) applies it first, so it is never seen and never changes a bit.
 #include <cstdint>
+#include <exception>
+#include <optional>
 
 #include "jamdem/dynamics/forces.hpp"
 #include "jamdem/neighbor/verlet_list.hpp"
@@ -117,11 +119,14 @@ private:
     // Applies the last step's pending half kick: velocities at the full step. Const, as the
     // state it shows does not change (particles_ is mutable for it alone).
     void settle_kick() const;
-    // Called by every thread of a team with the two largest displacements of its particles:
+    // Called by every thread of the team with the two largest displacements of its particles:
     // one barrier, then a refilter or rebuild on one thread if the merged two spend `budget`.
-    // Returns the thread's share of the (possibly new) slabs.
-    ForceSchedule::Share check_list_in_team(int thread, int team,
-                                            const LargestDisplacements& mine, double budget);
+    // Returns the thread's share of the (possibly new) slabs, or none if that rebuild threw:
+    // its exception is kept in failure_ and rethrown once the team has ended.
+    std::optional<ForceSchedule::Share> check_list_in_team(int thread,
+                                                           const LargestDisplacements& mine,
+                                                           double budget);
+    void rethrow_failure();
 
     mutable Particles particles_;
     PeriodicBox box_;
@@ -129,7 +134,9 @@ private:
     SimulationParams params_;
     VerletList neighbors_;
     ForceSchedule schedule_;  // slabs of the spatial order, set at every list rebuild
+    ThreadTeam team_;
     std::vector<LargestDisplacements> moved_;  // per thread, for check_list_in_team()
+    std::exception_ptr failure_;                // of a rebuild inside the team
     double solid_volume_ = 0.0;
     std::uint64_t step_count_ = 0;
     double strain_rate_ = 0.0;  // of the last step
