@@ -75,8 +75,8 @@ TEST(ThreadTeam, ThreadsWakeFromSleepForTheNextRunAndAtABarrier) {
     }
 }
 
-// Three teams of two at once on this machine's cores (two on the CI host): waits must give the
-// cores up, or the runs would crawl; each still sees every write.
+// Three teams of two at once on this machine's cores (two on the CI host), so that threads are
+// descheduled while others wait for them: every team finishes, and each still sees every write.
 TEST(ThreadTeam, TeamsOnMoreThreadsThanCoresAllFinish) {
     std::vector<int> stale(3, -1);
     std::vector<std::thread> callers;

@@ -2,12 +2,13 @@
 /// ThreadTeam: a fixed team of threads that runs one body on all of them at once, the caller
 /// as thread 0, with a barrier for the body to use. It replaces an OpenMP parallel region for
 /// the MD step: on the 2-core VM an OpenMP region with one barrier costs 4.4–4.9 µs at two
-/// threads, this team's start, barrier and end 0.5–0.7 µs (docs/performance.md), against a
+/// threads, this team's start, barrier and end 1.1–1.4 µs (docs/performance.md), against a
 /// step of ~50–100 µs at N = 6000. Waits spin for a few microseconds, then yield the core, then
 /// sleep, so that a team on cores already filled by other work (sweep --jobs) gives them up.
 /// A team of one starts no thread and runs the body on the caller.
 #include <memory>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace jamdem {

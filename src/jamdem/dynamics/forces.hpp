@@ -187,7 +187,8 @@ void run_team(ThreadTeam& team, const ContactModel& model, Body&& body) {
 }
 
 /// Forces for the integrator: F_i = Σ_j contact forces − γ_b v_i, on the schedule's threads
-/// (`team` has as many).
+/// (`team` has as many). Each thread clears and writes only its own particles' forces, so the
+/// pass needs no barrier.
 inline void compute_forces(const ContactModel& model, const PeriodicBox& box, double strain_rate,
                            double drag, const PairList& list, Particles& p,
                            ForceSchedule& schedule, ThreadTeam& team) {
@@ -199,7 +200,6 @@ inline void compute_forces(const ContactModel& model, const PeriodicBox& box, do
         const ForceSchedule::Share share = schedule.share(thread);
         const ForceSchedule::ParticleRange mine = schedule.particles_of(share);
         for (Index i = mine.first; i < mine.end; ++i) force[i] = {};
-        team.barrier();
         kernel.forces(schedule, share);
     });
 }

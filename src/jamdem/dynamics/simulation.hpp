@@ -9,11 +9,12 @@
 /// spatially: index i is not stable across steps, tag[i] is; between rebuilds a position may
 /// lie outside the box by less than the skin (wrap it with box().wrap() to output it). It does
 /// not decide the time step: the caller passes a checked one. With threads, its team
-/// (core/thread_team.hpp) runs a whole step: each thread integrates the particles of its slabs, and the list check
-/// is the one barrier (dynamics/force_schedule.hpp). A step leaves its last half kick pending
-/// and the next step applies it in its first pass, addition for addition as separate kicks
-/// would (one sweep of the velocities per step); whatever reads the velocities (particles(),
-/// observe(), state(), ...) applies it first, so it is never seen and never changes a bit.
+/// (core/thread_team.hpp) runs a whole step: each thread integrates the particles of its slabs,
+/// and the list check is the one barrier (dynamics/force_schedule.hpp). A step leaves its last
+/// half kick pending and the next step applies it in its first pass, addition for addition as
+/// separate kicks would (one sweep of the velocities per step); whatever reads the velocities
+/// (particles(), observe(), state(), ...) applies it first, so it is never seen and never
+/// changes a bit.
 #include <cstdint>
 #include <exception>
 #include <optional>
