@@ -6,7 +6,8 @@
 // same hash at every thread count shows that threads do not change a bit).
 // Scaling families: threads and N (the peer packings tiled k × k × k, up to 384 000 particles),
 // and δ at fixed N = 6000, X_S = 0.3 (jammed packings at φ = 0.80, 0.86 at δ = 0.1, made here by
-// quasistatic jumps with a short FIRE minimisation after each).
+// quasistatic jumps with a short FIRE minimisation after each); and what the exchange between
+// two threads costs by itself.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -195,6 +196,69 @@ void thread_speedup(benchmark::State& state, char name, double size_ratio) {
         position_hash(one.particles(), one.box()) == position_hash(two.particles(), two.box());
 }
 
+
+// What the two-thread split's exchange costs by itself, on the split of a peer case: each
+// thread rewrites its particles' positions and velocities (as the drift does), waits at a
+// barrier, and reads the other thread's particles that its force pass reads
+// (ForceSchedule::reads_of), with no force work at all. `us_in_place`: read from the shared
+// arrays; `us_views`: through ThreadViews (the step's way, dynamics/thread_views.hpp);
+// `us_local`: as many reads of the thread's own particles, nothing exchanged. The blocks of
+// the three take turns.
+void exchange_cost(benchmark::State& state, char name, double size_ratio) {
+    constexpr int kBlock = 1000;
+    Simulation sim = peer_case(name, size_ratio, 2);
+    sim.run(200);
+    Particles p = sim.particles();
+    const ForceSchedule& schedule = sim.schedule();
+    std::vector<std::vector<Index>> local(2);
+    for (int t = 0; t < 2; ++t) {
+        const ForceSchedule::ParticleRange own = schedule.particles_of(schedule.share(t));
+        const std::size_t reads = schedule.reads_of(schedule.share(t)).size();
+        for (std::size_t q = 0; q < reads; ++q) {
+            local[t].push_back(own.first + static_cast<Index>(q * (own.end - own.first) / reads));
+        }
+    }
+    ThreadViews views;
+    views.plan(schedule);
+    ThreadTeam team(2);
+    team.run([&](int t) { views.copy(t, p); });
+    // mode: 0 in place, 1 views, 2 local
+    auto step = [&](int t, int mode) {
+        const ForceSchedule::ParticleRange own = schedule.particles_of(schedule.share(t));
+        Vec3* const position = mode == 1 ? views.position(t) : p.position.data();
+        Vec3* const velocity = mode == 1 ? views.velocity(t) : p.velocity.data();
+        for (Index i = own.first; i < own.end; ++i) {
+            velocity[i] = velocity[i] * 0.999999;
+            position[i] = position[i] + velocity[i] * 1e-12;
+        }
+        if (mode == 1) views.send(t);
+        team.barrier();
+        if (mode == 1) views.receive(t);
+        Vec3 sum{};
+        for (const Index j : mode == 2 ? local[t] : schedule.reads_of(schedule.share(t))) {
+            sum += position[j] + velocity[j];
+        }
+        benchmark::DoNotOptimize(sum);
+    };
+    std::vector<double> t_mode[3];
+    for (auto _ : state) {
+        for (int mode = 0; mode < 3; ++mode) {
+            const auto start = std::chrono::steady_clock::now();
+            for (int s = 0; s < kBlock; ++s) team.run([&](int t) { step(t, mode); });
+            t_mode[mode].push_back(
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        }
+    }
+    auto median_us = [](std::vector<double> t) {
+        std::nth_element(t.begin(), t.begin() + t.size() / 2, t.end());
+        return 1e6 * t[t.size() / 2] / kBlock;
+    };
+    state.counters["us_in_place"] = median_us(t_mode[0]);
+    state.counters["us_views"] = median_us(t_mode[1]);
+    state.counters["us_local"] = median_us(t_mode[2]);
+    state.counters["reads"] = static_cast<double>(schedule.reads_of(schedule.share(0)).size());
+}
+
 // Argument: δ in thousandths.
 void delta_scaling(benchmark::State& state) {
     const double size_ratio = static_cast<double>(state.range(0)) / 1000.0;
@@ -217,6 +281,7 @@ BENCHMARK_CAPTURE(peer_benchmark, a_deform, 'a', 0.15, -10.0)->MinTime(3.0)->Uni
 using jamdem::peer_scaling;
 using jamdem::delta_scaling;
 using jamdem::thread_speedup;
+using jamdem::exchange_cost;
 
 // Threads × N on the peer packings (c) δ = 1 and (a) δ = 0.15, tiled k³ times.
 BENCHMARK_CAPTURE(peer_scaling, c, 'c', 1.0)
@@ -230,6 +295,8 @@ BENCHMARK_CAPTURE(thread_speedup, c, 'c', 1.0)->Arg(1)->Arg(2)->ArgName("tiles")
 BENCHMARK_CAPTURE(thread_speedup, a, 'a', 0.15)->Arg(1)->Arg(2)->ArgName("tiles")
     ->MinTime(4.0)->Unit(benchmark::kMillisecond);
 // Per-particle cost against δ at N = 6000, X_S = 0.3, one thread.
+BENCHMARK_CAPTURE(exchange_cost, a, 'a', 0.15)->MinTime(3.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(exchange_cost, c, 'c', 1.0)->MinTime(3.0)->Unit(benchmark::kMillisecond);
 BENCHMARK(delta_scaling)->Arg(1000)->Arg(500)->Arg(300)->Arg(200)->Arg(150)->Arg(100)
     ->ArgName("delta_milli")->MinTime(2.0)->Unit(benchmark::kMillisecond);
 

@@ -10,6 +10,7 @@ add_library(jamdem_core
   jamdem/core/thread_team.cpp
   jamdem/dynamics/fire.cpp
   jamdem/dynamics/force_schedule.cpp
+  jamdem/dynamics/thread_views.cpp
   jamdem/dynamics/simulation.cpp
   jamdem/io/config.cpp
   jamdem/io/lammps_data.cpp

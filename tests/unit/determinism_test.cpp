@@ -95,6 +95,34 @@ TEST(Determinism, MinimisationThreadCountDoesNotChangeABit) {
     }
 }
 
+// With several threads each steps on its own copy of the positions and velocities
+// (dynamics/thread_views.hpp), filled anew after whatever changes them outside the steps: a
+// quasistatic jump, a minimisation, a rebuild called from outside, reading the state. Any of
+// them missed would leave a thread stepping on old values.
+TEST(Determinism, ChangesBetweenStepsReachEveryThread) {
+    auto mixed = [](int threads) {
+        Simulation sim = compressed(9, threads, 2000, 300, -500.0);
+        sim.deform(std::cbrt(sim.packing_fraction() / 0.66));  // into contact
+        sim.run(100, -500.0);
+        EXPECT_GT(sim.observe().contacts, 100u);
+        sim.run(100, -500.0);
+        MinimizeSettings settings;
+        settings.max_steps = 200;
+        sim.minimize(settings);
+        sim.run(100, -500.0);
+        sim.rebuild_neighbors();
+        sim.run(100, -500.0);
+        EXPECT_GT(sim.kinetic_energy(), 0.0);
+        return sim.particles();
+    };
+    const Particles one = mixed(1);
+    for (int threads : {2, 3}) {
+        const Particles many = mixed(threads);
+        EXPECT_TRUE(bit_identical(one.position, many.position)) << threads << " threads";
+        EXPECT_TRUE(bit_identical(one.velocity, many.velocity)) << threads << " threads";
+    }
+}
+
 // Two two-thread runs and a three-thread run at once, on more threads than the machine has
 // cores (as with sweep --jobs and dynamics.threads together): the threads of a team are then
 // descheduled in turn, and the trajectories keep every bit.

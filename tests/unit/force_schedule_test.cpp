@@ -5,6 +5,7 @@
 
 #include "jamdem/core/thread_team.hpp"
 #include "jamdem/dynamics/force_schedule.hpp"
+#include "jamdem/dynamics/thread_views.hpp"
 
 namespace jamdem {
 namespace {
@@ -194,6 +195,92 @@ TEST(ForceSchedule, EveryPairIntoAThreadFromAnotherIsOneOfItsGhostPairs) {
             std::sort(found.begin(), found.end());
             EXPECT_FALSE(expected.empty());
             EXPECT_EQ(found, expected) << threads << " threads, thread " << thread;
+            // What the pass reads of other threads' particles: the partners of its own
+            // particles and the particles listing one of its own.
+            std::vector<Index> reads;
+            for (Index i = 0; i < 200; ++i) {
+                for (Index k = t.list.offsets[i]; k < t.list.offsets[i + 1]; ++k) {
+                    const Index j = t.list.neighbors[k];
+                    if (own.contains(i) != own.contains(j)) reads.push_back(own.contains(i) ? j : i);
+                }
+            }
+            std::sort(reads.begin(), reads.end());
+            reads.erase(std::unique(reads.begin(), reads.end()), reads.end());
+            EXPECT_EQ(schedule.reads_of(share), reads) << threads << " threads, thread " << thread;
+        }
+    }
+}
+
+// After its drift each thread sends the particles that other threads read; after the barrier
+// each view holds, at every particle its pass reads, the values their owners wrote.
+TEST(ThreadViews, EachThreadReceivesWhatItsPassReads) {
+    const TwentySlabs t;
+    for (int threads : {2, 3}) {
+        ForceSchedule schedule;
+        schedule.set(t.starts, 5, t.list, threads);
+        Particles p;
+        for (Index i = 0; i < 200; ++i) p.add({0.01 * i, 0.0, 0.0}, 0.001, 1000.0, 0);
+        ThreadViews views;
+        EXPECT_FALSE(views.planned_for(schedule));
+        views.plan(schedule);
+        EXPECT_TRUE(views.planned_for(schedule));
+        ThreadTeam team(threads);
+        for (int round = 1; round <= 3; ++round) {
+            team.run([&](int thread) {
+                if (round == 1) views.copy(thread, p);
+                const ForceSchedule::ParticleRange own =
+                    schedule.particles_of(schedule.share(thread));
+                for (Index i = own.first; i < own.end; ++i) {  // a drift that the others see
+                    views.position(thread)[i] = {1.0 * round, 1.0 * i, 0.0};
+                    views.velocity(thread)[i] = {-1.0 * round, 0.0, 1.0 * i};
+                }
+                views.send(thread);
+                team.barrier();
+                views.receive(thread);
+            });
+            for (int thread = 0; thread < threads; ++thread) {
+                const ForceSchedule::Share share = schedule.share(thread);
+                ASSERT_FALSE(schedule.reads_of(share).empty());
+                for (const Index j : schedule.reads_of(share)) {
+                    EXPECT_EQ(views.position(thread)[j].x, 1.0 * round) << j;
+                    EXPECT_EQ(views.position(thread)[j].y, 1.0 * j);
+                    EXPECT_EQ(views.velocity(thread)[j].x, -1.0 * round);
+                    EXPECT_EQ(views.velocity(thread)[j].z, 1.0 * j);
+                }
+            }
+        }
+        schedule.list_changed(t.list);
+        EXPECT_FALSE(views.planned_for(schedule));  // a new list needs a new plan
+    }
+}
+
+}  // namespace
+}  // namespace jamdem
+
+namespace jamdem {
+namespace {
+
+// A trial times both ways in alternate blocks, keeps the faster until the next trial, and a
+// trial starts every kPeriod steps.
+TEST(ExchangeChoice, KeepsTheFasterWayUntilTheNextTrial) {
+    using std::chrono::microseconds;
+    for (const bool views_faster : {true, false}) {
+        ExchangeChoice choice;
+        for (int period = 0; period < 2; ++period) {
+            std::uint64_t viewed_steps = 0;
+            for (std::uint64_t step = 0; step < 4 * ExchangeChoice::kBlockSteps; ++step) {
+                const bool viewed = choice.viewed();
+                EXPECT_EQ(viewed, (step / ExchangeChoice::kBlockSteps) % 2 == 1) << step;
+                viewed_steps += viewed ? 1 : 0;
+                choice.record(microseconds(viewed == views_faster ? 50 : 60));
+            }
+            EXPECT_EQ(viewed_steps, 2 * ExchangeChoice::kBlockSteps);
+            for (std::uint64_t step = 4 * ExchangeChoice::kBlockSteps;
+                 step < ExchangeChoice::kPeriod; ++step) {
+                ASSERT_EQ(choice.viewed(), views_faster) << step;
+                // The steps between trials do not count: a slower host does not move it.
+                choice.record(microseconds(500));
+            }
         }
     }
 }

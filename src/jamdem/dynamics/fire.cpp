@@ -20,6 +20,7 @@ constexpr double kMinStepFactor = 0.02;   // dt_min / dt_0
 }  // namespace
 
 MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
+    gather();  // FIRE steps on the shared arrays
     ContactModel elastic = model_;
     const int species = elastic.table.species_count();
     for (Species a = 0; a < species; ++a) {
@@ -54,6 +55,7 @@ MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
 
     for (auto& v : particles_.velocity) v = {};
     kick_pending_ = false;  // from rest
+    views_current_ = false;  // its steps change the shared arrays only
     strain_rate_ = 0.0;
     compute_forces(elastic, box_, 0.0, 0.0, neighbors_.pairs(), particles_, schedule_, team_);
 

@@ -26,11 +26,11 @@ void ForceSchedule::set(std::vector<Index> slab_starts, int classes, const PairL
     assign_runs(list);
 }
 
-void ForceSchedule::assign_runs(const PairList& list) {
+std::vector<int> ForceSchedule::balanced_runs() const {
     const int slabs = slab_count();
     const double total = cost_before(slabs);
-    first_slab_.assign(static_cast<std::size_t>(threads_) + 1, slabs);
-    first_slab_[0] = 0;
+    std::vector<int> first_slab(static_cast<std::size_t>(threads_) + 1, slabs);
+    first_slab[0] = 0;
     double before = 0.0;  // the weight of the runs before thread t's
     int slab = 0;
     for (int t = 1; t < threads_; ++t) {
@@ -41,11 +41,16 @@ void ForceSchedule::assign_runs(const PairList& list) {
         while (slab < slabs && cost_before(slab + 1) <= target) ++slab;
         if (slab < slabs && cost_before(slab + 1) - target < target - cost_before(slab)) ++slab;
         if (slabs >= threads_) {
-            slab = std::clamp(slab, first_slab_[static_cast<std::size_t>(t) - 1] + 1,
+            slab = std::clamp(slab, first_slab[static_cast<std::size_t>(t) - 1] + 1,
                               slabs - (threads_ - t));
         }
-        first_slab_[static_cast<std::size_t>(t)] = slab;
+        first_slab[static_cast<std::size_t>(t)] = slab;
     }
+    return first_slab;
+}
+
+void ForceSchedule::assign_runs(const PairList& list) {
+    first_slab_ = balanced_runs();
     plans_.resize(static_cast<std::size_t>(threads_));
     for (int t = 0; t < threads_; ++t) {
         const auto ut = static_cast<std::size_t>(t);
@@ -55,23 +60,35 @@ void ForceSchedule::assign_runs(const PairList& list) {
 }
 
 void ForceSchedule::list_changed(const PairList& list) {
+    ++version_;
     cross_pairs_.resize(static_cast<std::size_t>(threads_));
+    reads_.resize(static_cast<std::size_t>(threads_));
     for (int t = 0; t < threads_; ++t) {
         const auto ut = static_cast<std::size_t>(t);
         const ParticleRange own = particles_of(share(t));
         std::vector<ListedPair>& pairs = cross_pairs_[ut];
+        std::vector<Index>& reads = reads_[ut];
         pairs.clear();
+        reads.clear();
         for (Visit& v : plans_[ut]) {
             v.first_pair = pairs.size();
-            if (v.role == SlabRole::ghost) {
-                for (Index i = slab_start(v.slab); i < slab_start(v.slab + 1); ++i) {
-                    for (Index k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
-                        if (own.contains(list.neighbors[k])) pairs.push_back({i, k});
+            // An own slab's partners are all the thread's own.
+            for (Index i = slab_start(v.slab);
+                 v.role != SlabRole::own && i < slab_start(v.slab + 1); ++i) {
+                for (Index k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+                    const Index j = list.neighbors[k];
+                    if (v.role == SlabRole::ghost && own.contains(j)) {
+                        pairs.push_back({i, k});
+                        reads.push_back(i);
+                    } else if (v.role == SlabRole::border && !own.contains(j)) {
+                        reads.push_back(j);
                     }
                 }
             }
             v.end_pair = pairs.size();
         }
+        std::sort(reads.begin(), reads.end());
+        reads.erase(std::unique(reads.begin(), reads.end()), reads.end());
     }
 }
 
@@ -121,7 +138,7 @@ void ForceSchedule::begin_pass(const PairList& list) {
     for (std::size_t t = 0; t < speed.size(); ++t) {
         weight_[t] = 0.5 * (weight_[t] + speed[t] / total_speed);
     }
-    assign_runs(list);
+    if (balanced_runs() != first_slab_) assign_runs(list);  // else the plans stand
 }
 
 ForceSchedule::Share ForceSchedule::share(int thread) const {

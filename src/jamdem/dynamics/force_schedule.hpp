@@ -95,6 +95,12 @@ public:
     }
     /// Finds the ghosts' pairs in `list` again: call after it changed.
     void list_changed(const PairList& list);
+    /// The other threads' particles that a share's pass reads, in index order.
+    const std::vector<Index>& reads_of(const Share& share) const {
+        return reads_[static_cast<std::size_t>(share.thread)];
+    }
+    /// Changes whenever the plans or their pairs do (a new list, or runs moved).
+    std::uint64_t version() const { return version_; }
     /// The visits of a share's pass, in order.
     const std::vector<Visit>& plan_of(const Share& share) const {
         return plans_[static_cast<std::size_t>(share.thread)];
@@ -114,7 +120,10 @@ private:
     }
     // Work of the slabs before `slab`: their particles plus their listed pairs.
     double cost_before(int slab) const { return cost_before_[static_cast<std::size_t>(slab)]; }
-    // Runs of contiguous slabs with costs in the proportions of weight_, and their plans.
+    // First slab of each thread's run (then the slab count): contiguous slabs with costs in
+    // the proportions of weight_.
+    std::vector<int> balanced_runs() const;
+    // Those runs and their plans.
     void assign_runs(const PairList& list);
     // The visits, in class order, of a thread that owns the slabs [first, last).
     std::vector<Visit> plan(int first, int last) const;
@@ -132,6 +141,8 @@ private:
     std::vector<int> first_slab_{0, 0};  // per thread, then the slab count
     std::vector<std::vector<Visit>> plans_{{}};  // per thread
     std::vector<std::vector<ListedPair>> cross_pairs_{{}};  // per thread, for its ghost visits
+    std::vector<std::vector<Index>> reads_{{}};  // per thread: reads_of()
+    std::uint64_t version_ = 0;
     mutable std::vector<Busy> busy_{1};
     int passes_since_balance_ = 0;
 };

@@ -40,9 +40,15 @@ public:
     PairKernel(const Law& law, const ContactTable& table, const PeriodicBox& box,
                double strain_rate, double drag, const PairList& list, const Particles& p,
                Vec3* forces)
+        : PairKernel(law, table, box, strain_rate, drag, list, p, p.position.data(),
+                     p.velocity.data(), forces) {}
+    /// With the positions and velocities read from a thread's view (dynamics/thread_views.hpp).
+    PairKernel(const Law& law, const ContactTable& table, const PeriodicBox& box,
+               double strain_rate, double drag, const PairList& list, const Particles& p,
+               const Vec3* position, const Vec3* velocity, Vec3* forces)
         : law_(law), table_(table), strain_rate_(strain_rate), drag_(drag),
           // Raw pointers keep the hot loop in registers (no aliasing through vectors).
-          position_(p.position.data()), velocity_(p.velocity.data()), radius_(p.radius.data()),
+          position_(position), velocity_(velocity), radius_(p.radius.data()),
           species_(p.species.data()), offsets_(list.offsets.data()),
           neighbors_(list.neighbors.data()), image_(list.image.data()),
           shift_(image_shifts(box)), force_(forces) {}

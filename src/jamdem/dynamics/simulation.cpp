@@ -50,6 +50,7 @@ Simulation::Simulation(SimulationState state, ContactModel model, SimulationPara
 }
 
 void Simulation::rebuild_neighbors() {
+    gather();
     double smallest = particles_.radius.empty() ? 0.0 : particles_.radius[0];
     for (double r : particles_.radius) smallest = std::min(smallest, r);
     for (auto& r : particles_.position) r = box_.wrap(r);
@@ -77,35 +78,47 @@ void Simulation::evaluate_forces(double strain_rate) {
 
 // One thread's particles at the start of a step: the last half kick of the step before if it
 // is still pending, the half kick, drift, affine scaling (by exactly 1 at rest), forces cleared
-// for the pass. Returns their two largest moves since the inner list.
+// for the pass; positions and velocities those given (the shared arrays, or the thread's view).
+// Returns their two largest moves since the inner list.
 LargestDisplacements Simulation::kick_and_drift(ForceSchedule::ParticleRange range, double dt,
-                                               double scale, bool settle) {
-    Vec3* const velocity = particles_.velocity.data();
-    Vec3* const position = particles_.position.data();
+                                               double scale, bool settle, Vec3* velocity,
+                                               Vec3* position) {
     Vec3* const force = particles_.force.data();
     const double* const inv_mass = particles_.inv_mass.data();
     const double half = 0.5 * dt;
     LargestDisplacements moved;
     for (Index i = range.first; i < range.end; ++i) {
-        // A border particle's lines were read by a neighbouring thread's force pass: asking
-        // for them writable ahead of the stores lets the invalidations overlap.
+        // When the step reads in place, a border particle's lines were read by a neighbouring
+        // thread's force pass: asking for them writable ahead of the stores lets the
+        // invalidations overlap.
         if (i + kPrefetchAhead < range.end) {
             __builtin_prefetch(&velocity[i + kPrefetchAhead], 1);
             __builtin_prefetch(&position[i + kPrefetchAhead], 1);
         }
+        Vec3 v = velocity[i];
         // Two additions, as two separate half kicks would round them.
-        if (settle) half_kick(velocity[i], force[i], half, inv_mass[i]);
-        half_kick(velocity[i], force[i], half, inv_mass[i]);
-        position[i] = (position[i] + velocity[i] * dt) * scale;
+        if (settle) half_kick(v, force[i], half, inv_mass[i]);
+        half_kick(v, force[i], half, inv_mass[i]);
+        const Vec3 r = (position[i] + v * dt) * scale;
+        velocity[i] = v;
+        position[i] = r;
         force[i] = {};
-        const double u2 = neighbors_.inner_displacement2(i, position[i], box_);
+        const double u2 = neighbors_.inner_displacement2(i, r, box_);
         if (u2 > moved.second * moved.second) moved.add(std::sqrt(u2));
     }
     return moved;
 }
 
+void Simulation::gather() const {
+    if (!views_ahead_) return;
+    for (int t = 0; t < params_.threads; ++t) views_.store(t, particles_);
+    views_ahead_ = false;
+}
+
 void Simulation::settle_kick() const {
+    gather();
     if (!kick_pending_) return;
+    views_current_ = false;
     Vec3* const velocity = particles_.velocity.data();
     const Vec3* const force = particles_.force.data();
     const double* const inv_mass = particles_.inv_mass.data();
@@ -123,9 +136,15 @@ std::optional<ForceSchedule::Share> Simulation::check_list_in_team(
     LargestDisplacements moved;
     for (const LargestDisplacements& m : moved_) moved.merge(m);
     if (moved.first + moved.second >= budget) {  // the same answer on every thread
+        if (views_ahead_) {  // the list is found from the shared arrays
+            views_.store(thread, particles_);
+            team_.barrier();
+            if (thread == 0) views_ahead_ = false;  // every thread has read it
+        }
         if (thread == 0) {
             try {
                 refresh_neighbors();
+                if (team_.size() > 1) views_.plan(schedule_);
             } catch (...) {  // e.g. a box shrunk below the list's reach
                 failure_ = std::current_exception();
             }
@@ -141,6 +160,26 @@ void Simulation::rethrow_failure() {
 }
 
 void Simulation::step(double strain_rate) {
+    if (params_.threads == 1) {
+        step_team<false>(strain_rate);
+    } else {
+        const ExchangeChoice::Clock::time_point start = ExchangeChoice::Clock::now();
+        if (exchange_.viewed()) {
+            step_team<true>(strain_rate);
+        } else {
+            gather();
+            views_current_ = false;
+            step_team<false>(strain_rate);
+        }
+        exchange_.record(ExchangeChoice::Clock::now() - start);
+    }
+    kick_pending_ = true;
+    strain_rate_ = strain_rate;
+    ++step_count_;
+}
+
+template <bool kViewed>
+void Simulation::step_team(double strain_rate) {
     const double dt = params_.time_step;
     const double scale = std::exp(strain_rate * dt);
     box_.set_lengths(box_.lengths() * scale);
@@ -152,27 +191,57 @@ void Simulation::step(double strain_rate) {
     // pass writes only the thread's own forces (dynamics/force_schedule.hpp). The step's last
     // half kick is left to the next step's first pass (or to settle_kick()): the team's end
     // is then the only wait before velocities change that other threads read, and the
-    // velocities are swept once per step instead of twice.
+    // velocities are swept once per step instead of twice. With several threads each steps on
+    // its view (dynamics/thread_views.hpp), filled anew after a change from outside the steps
+    // or a new plan.
     const bool settle = kick_pending_;
+    bool refill = false;
+    if constexpr (kViewed) {
+        refill = !views_current_ || !views_.planned_for(schedule_);
+        if (refill) gather();  // the views are filled from the shared arrays
+        if (!views_.planned_for(schedule_)) views_.plan(schedule_);
+        views_ahead_ = true;  // from the drift on
+    }
     run_team(team_, model_, [&](const auto& law, int thread) {
+        Vec3* velocity = particles_.velocity.data();
+        Vec3* position = particles_.position.data();
+        if constexpr (kViewed) {
+            if (refill) {
+                views_.copy(thread, particles_);
+                team_.barrier();  // before any thread's drift writes the shared arrays
+            }
+            velocity = views_.velocity(thread);
+            position = views_.position(thread);
+        }
         const ForceSchedule::Share mine = schedule_.share(thread);
         LargestDisplacements moved;
         schedule_.timed(mine, [&] {
-            moved = kick_and_drift(schedule_.particles_of(mine), dt, scale, settle);
+            moved = kick_and_drift(schedule_.particles_of(mine), dt, scale, settle, velocity,
+                                   position);
+            if constexpr (kViewed) views_.send(thread);
         });
+        const std::uint64_t version = schedule_.version();
         const std::optional<ForceSchedule::Share> share = check_list_in_team(thread, moved, budget);
         if (!share) return;
+        if constexpr (kViewed) {
+            if (schedule_.version() == version) {
+                views_.receive(thread);
+            } else {  // a new list, planned by thread 0 at the barrier
+                views_.copy(thread, particles_);
+            }
+        }
         const PairKernel kernel(law, model_.table, box_, strain_rate, params_.drag,
-                                neighbors_.pairs(), particles_, particles_.force.data());
+                                neighbors_.pairs(), particles_, position, velocity,
+                                particles_.force.data());
         kernel.forces(schedule_, *share);
     });
     rethrow_failure();
-    kick_pending_ = true;
-    strain_rate_ = strain_rate;
-    ++step_count_;
+    if constexpr (kViewed) views_current_ = true;
 }
 
 void Simulation::deform(double factor) {
+    gather();
+    views_current_ = false;
     deform_affinely(box_, particles_.position, factor);
     for (auto& v : particles_.velocity) v = {};
     kick_pending_ = false;  // at rest

@@ -10,16 +10,18 @@
 /// lie outside the box by less than the skin (wrap it with box().wrap() to output it). It does
 /// not decide the time step: the caller passes a checked one. With threads, its team
 /// (core/thread_team.hpp) runs a whole step: each thread integrates the particles of its slabs,
-/// and the list check is the one barrier (dynamics/force_schedule.hpp). A step leaves its last
-/// half kick pending and the next step applies it in its first pass, addition for addition as
-/// separate kicks would (one sweep of the velocities per step); whatever reads the velocities
-/// (particles(), observe(), state(), ...) applies it first, so it is never seen and never
-/// changes a bit.
+/// and the list check is the one barrier (dynamics/force_schedule.hpp); each thread steps on its
+/// own copy of the positions and velocities when that is faster, which is timed every few
+/// thousand steps (dynamics/thread_views.hpp). A step leaves its last half kick pending and the
+/// next step applies it in its first pass, addition for addition as separate kicks would (one
+/// sweep of the velocities per step); whatever reads the velocities (particles(), observe(),
+/// state(), ...) applies it first, so it is never seen and never changes a bit.
 #include <cstdint>
 #include <exception>
 #include <optional>
 
 #include "jamdem/dynamics/forces.hpp"
+#include "jamdem/dynamics/thread_views.hpp"
 #include "jamdem/neighbor/verlet_list.hpp"
 #include "jamdem/state/snapshot.hpp"
 
@@ -90,6 +92,7 @@ public:
     const ContactModel& model() const { return model_; }
     const SimulationParams& params() const { return params_; }
     const VerletList& neighbors() const { return neighbors_; }
+    const ForceSchedule& schedule() const { return schedule_; }
     std::uint64_t step_count() const { return step_count_; }
 
     double kinetic_energy() const;
@@ -115,8 +118,13 @@ private:
     // Inlined: as a call inside the step's team it made the one-thread step 5 % slower
     // (GCC 12's code for the pair loop changes with its surroundings).
     [[gnu::always_inline]] inline void refresh_neighbors();
+    template <bool kViewed>
+    void step_team(double strain_rate);  // step(): kViewed through the views
     LargestDisplacements kick_and_drift(ForceSchedule::ParticleRange range, double dt,
-                                        double scale, bool settle);
+                                        double scale, bool settle, Vec3* velocity,
+                                        Vec3* position);
+    // Brings the shared arrays' positions and velocities up to the views' (when ahead).
+    void gather() const;
     // Applies the last step's pending half kick: velocities at the full step. Const, as the
     // state it shows does not change (particles_ is mutable for it alone).
     void settle_kick() const;
@@ -136,6 +144,10 @@ private:
     VerletList neighbors_;
     ForceSchedule schedule_;  // slabs of the spatial order, set at every list rebuild
     ThreadTeam team_;
+    ThreadViews views_;  // with several threads
+    ExchangeChoice exchange_;  // whether their steps use views_
+    mutable bool views_current_ = false;  // false after any change made outside a step
+    mutable bool views_ahead_ = false;    // the shared arrays lack the views' last steps
     std::vector<LargestDisplacements> moved_;  // per thread, for check_list_in_team()
     std::exception_ptr failure_;                // of a rebuild inside the team
     double solid_volume_ = 0.0;
