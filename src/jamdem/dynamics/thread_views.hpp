@@ -7,8 +7,9 @@
 /// its view. The shared arrays get the own particles back (store) only when something outside
 /// the steps reads them. Why: on the 2-core VM a line written by one core and read by the other
 /// costs a transfer and, at the next write, an invalidation, one at a time behind the stores
-/// before it (docs/performance.md, `exchange_cost`). The values are the same bits, so results
-/// do not change.
+/// before it: at N = 6000, δ = 0.15 reading in place cost 10–16 µs a step in most minutes,
+/// through the views 4–5 µs (docs/performance.md, `exchange_cost`). The values are the same
+/// bits, so results do not change.
 #include <array>
 #include <chrono>
 #include <cstdint>
