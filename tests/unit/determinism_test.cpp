@@ -97,21 +97,24 @@ TEST(Determinism, MinimisationThreadCountDoesNotChangeABit) {
 
 // With several threads each steps on its own copy of the positions and velocities
 // (dynamics/thread_views.hpp), filled anew after whatever changes them outside the steps: a
-// quasistatic jump, a minimisation, a rebuild called from outside, reading the state. Any of
-// them missed would leave a thread stepping on old values.
+// quasistatic jump, a read of the state, a minimisation, a rebuild called from outside. Each
+// change here follows a step on the views: the first trial of ExchangeChoice steps in place,
+// on the views, in place, on the views, a block of kBlockSteps each. Any change that missed
+// the views would leave a thread stepping on old values.
 TEST(Determinism, ChangesBetweenStepsReachEveryThread) {
+    constexpr std::uint64_t kBlock = ExchangeChoice::kBlockSteps;
     auto mixed = [](int threads) {
-        Simulation sim = compressed(9, threads, 2000, 300, -500.0);
+        Simulation sim = compressed(9, threads, 2000, kBlock + kBlock / 2, -500.0);
         sim.deform(std::cbrt(sim.packing_fraction() / 0.66));  // into contact
-        sim.run(100, -500.0);
+        sim.run(kBlock / 4, -500.0);
         EXPECT_GT(sim.observe().contacts, 100u);
-        sim.run(100, -500.0);
+        sim.run(kBlock + kBlock / 2, -500.0);  // into the fourth block
         MinimizeSettings settings;
         settings.max_steps = 200;
         sim.minimize(settings);
-        sim.run(100, -500.0);
+        sim.run(kBlock / 4, -500.0);
         sim.rebuild_neighbors();
-        sim.run(100, -500.0);
+        sim.run(2 * kBlock, -500.0);
         EXPECT_GT(sim.kinetic_energy(), 0.0);
         return sim.particles();
     };

@@ -131,12 +131,13 @@ void Simulation::settle_kick() const {
 
 std::optional<ForceSchedule::Share> Simulation::check_list_in_team(
     int thread, const LargestDisplacements& mine, double budget) {
+    const bool viewed = views_ahead_;  // a step on the views (not FIRE, not in place)
     moved_[static_cast<std::size_t>(thread)] = mine;
     team_.barrier();
     LargestDisplacements moved;
     for (const LargestDisplacements& m : moved_) moved.merge(m);
     if (moved.first + moved.second >= budget) {  // the same answer on every thread
-        if (views_ahead_) {  // the list is found from the shared arrays
+        if (viewed) {  // the list is found from the shared arrays
             views_.store(thread, particles_);
             team_.barrier();
             if (thread == 0) views_ahead_ = false;  // every thread has read it
@@ -144,7 +145,7 @@ std::optional<ForceSchedule::Share> Simulation::check_list_in_team(
         if (thread == 0) {
             try {
                 refresh_neighbors();
-                if (team_.size() > 1) views_.plan(schedule_);
+                if (viewed) views_.plan(schedule_);  // the views are filled after the barrier
             } catch (...) {  // e.g. a box shrunk below the list's reach
                 failure_ = std::current_exception();
             }
@@ -198,7 +199,9 @@ void Simulation::step_team(double strain_rate) {
     bool refill = false;
     if constexpr (kViewed) {
         refill = !views_current_ || !views_.planned_for(schedule_);
-        if (refill) gather();  // the views are filled from the shared arrays
+        // The views are filled from the shared arrays, which lack the last steps' own
+        // particles if only the runs moved (begin_pass above).
+        if (refill) gather();
         if (!views_.planned_for(schedule_)) views_.plan(schedule_);
         views_ahead_ = true;  // from the drift on
     }
