@@ -1,4 +1,10 @@
 configure_file(jamdem/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/jamdem/version.hpp)
+set(git_commit_source ${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.cpp)
+add_custom_target(jamdem_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${git_commit_source}
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${git_commit_source}
+  COMMENT "git commit of the source tree")
 
 add_library(jamdem_core
   jamdem/analysis/contacts.cpp
@@ -27,7 +33,9 @@ add_library(jamdem_core
   jamdem/protocol/static_state.cpp
   jamdem/protocol/sweep.cpp
   jamdem/state/initial_packing.cpp
+  ${git_commit_source}
 )
+add_dependencies(jamdem_core jamdem_git_commit)
 add_library(jamdem::core ALIAS jamdem_core)
 target_include_directories(jamdem_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}

@@ -6,6 +6,7 @@ add_executable(jamdem_tests
   physics/conservation_test.cpp
   physics/derivative_test.cpp
   physics/fire_test.cpp
+  protocol/adaptive_test.cpp
   protocol/run_test.cpp
   unit/analysis_test.cpp
   unit/determinism_test.cpp

@@ -8,7 +8,7 @@
 
 int main(int argc, char** argv) {
     CLI::App app{"jamdem: DEM and analysis of jammed bidisperse sphere packings"};
-    app.set_version_flag("--version", std::string(jamdem::version));
+    app.set_version_flag("--version", fmt::format("{} (git {})", jamdem::version, jamdem::git_commit()));
     app.require_subcommand(1);
     jamdem::cli::add_regimes(app);
     jamdem::cli::add_run(app);

@@ -5,7 +5,8 @@
 source "$(dirname "$0")/common.sh" "$@"
 shrink=(--set system.particles=2000 --set protocol.phi_max=0.70 --set protocol.phi_end=0.66
         --set protocol.delta_phi=0.01 --set protocol.compression_rate=0.05
-        --set protocol.decompression_rate=0.01 --set relaxation.max_steps=2000)
+        --set protocol.decompression_rate=0.01 --set relaxation.max_steps=2000
+        --set protocol.coarse_delta_phi=0)
 for config in "$configs"/*.toml; do
     name=$(basename "$config" .toml)
     if grep -q '^\[sweep\]' "$config"; then

@@ -81,6 +81,9 @@ kill_and_resume dynamic -q "$configs/quickstart.toml" --set system.particles=300
     --set output.checkpoint_every=3000 --set protocol.phi_end=0.62
 kill_and_resume quasistatic -q "$configs/energy_minimisation.toml" --set system.particles=300 \
     --set output.checkpoint_every=3000 --set protocol.phi_end=0.62
+kill_and_resume adaptive -q "$configs/energy_minimisation.toml" --set system.particles=300 \
+    --set output.checkpoint_every=3000 --set protocol.phi_end=0.62 \
+    --set protocol.coarse_delta_phi=0.01 --set protocol.compression_force_ratio=0.01
 
 # A different configuration must not resume someone else's run.
 out=$("$jamdem" run -q "$configs/quickstart.toml" -o "$work/dynamic.killed" 2>&1 >/dev/null); rc=$?

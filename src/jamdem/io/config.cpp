@@ -237,7 +237,22 @@ RunConfig config_from_table(const toml::table& root, const std::string& origin) 
     pro.real("phi_end", c.protocol.phi_end, 0.0, 1.0, true, true);
     pro.real("delta_phi", c.protocol.delta_phi, 0.0, 0.1, true);
     pro.real("compression_delta_phi", c.protocol.compression_delta_phi, 0.0, 0.1, false);
+    pro.real("compression_force_ratio", c.protocol.compression_force_ratio, 0.0, 1.0, false, true);
+    pro.real("coarse_delta_phi", c.protocol.coarse_delta_phi, 0.0, 0.1);
+    pro.real("refine_fraction_change", c.protocol.refine_fraction_change, 0.0, 1.0);
+    pro.real("refine_slope_change", c.protocol.refine_slope_change, 0.0, kInf, false, true);
     pro.reject_unknown();
+    if (c.protocol.coarse_delta_phi > 0.0) {
+        if (c.protocol.kind != ProtocolKind::quasistatic) {
+            pro.fail("protocol.coarse_delta_phi", "needs protocol.kind = \"quasistatic\" (or 0)");
+        }
+        const double multiple = c.protocol.coarse_delta_phi / c.protocol.delta_phi;
+        if (std::round(multiple) < 2.0 || std::abs(multiple - std::round(multiple)) > 1e-6) {
+            pro.fail("protocol.coarse_delta_phi",
+                     fmt::format("= {} must be 0 or a multiple ≥ 2 of protocol.delta_phi = {}",
+                                 c.protocol.coarse_delta_phi, c.protocol.delta_phi));
+        }
+    }
     if (!(c.protocol.phi_max > c.protocol.initial_phi)) {
         pro.fail("protocol.phi_max", fmt::format("= {} must exceed protocol.initial_phi = {}",
                                                  c.protocol.phi_max, c.protocol.initial_phi));
@@ -414,6 +429,10 @@ std::string to_toml(const RunConfig& c) {
     s += fmt::format("phi_end = {}\n", real(c.protocol.phi_end));
     s += fmt::format("delta_phi = {}\n", real(c.protocol.delta_phi));
     s += fmt::format("compression_delta_phi = {}\n", real(c.protocol.compression_delta_phi));
+    s += fmt::format("compression_force_ratio = {}\n", real(c.protocol.compression_force_ratio));
+    s += fmt::format("coarse_delta_phi = {}\n", real(c.protocol.coarse_delta_phi));
+    s += fmt::format("refine_fraction_change = {}\n", real(c.protocol.refine_fraction_change));
+    s += fmt::format("refine_slope_change = {}\n", real(c.protocol.refine_slope_change));
     s += "\n[relaxation]\n";
     s += fmt::format("method = \"{}\"\n", method_name(c.relaxation.method));
     s += fmt::format("kinetic_ratio = {}\n", real(c.relaxation.kinetic_ratio));

@@ -21,6 +21,7 @@ struct Material {
     std::optional<double> restitution;   // if set, γ_n per pair from e instead of `damping`
     double drag = 1.0;                   // background drag γ_b [kg/s]
     double hertz_reference_overlap = 1e-5;  // α_ref [m] for Hertz contact times
+    bool operator==(const Material&) const = default;
 };
 
 /// The particles to place, large first (the insertion order of the random start); small radius

@@ -96,19 +96,40 @@ struct Cursor {
     std::uint64_t phase_total = 0;       // steps the current phase or segment takes
     double start_log_length = 0.0;       // ln L_x when the phase or segment began
     double target_log_length = 0.0;      // ln L_x at its end
-    std::uint64_t segment = 0;           // decompression segment, 1-based
+    std::uint64_t segment = 0;           // decompression segment (quasistatic: index of the
+                                         // last state on the grid φ_max − m Δφ), 1-based
     double wall_seconds = 0.0;           // accumulated over sessions
+    // Particle force evaluations (steps × N) by phase: the branch's steps, those of the copies
+    // relaxed on workers, and those of coarse intervals redone at delta_phi (discarded).
+    std::uint64_t compression_evaluations = 0;
+    std::uint64_t relaxation_evaluations = 0;  // at φ_max
+    std::uint64_t decompression_evaluations = 0;
+    std::uint64_t discarded_evaluations = 0;
 };
 static_assert(std::is_trivially_copyable_v<Cursor>);
 
-constexpr std::uint64_t kCheckpointMagic = 0x314b43444d414a;  // "JAMDCK1"
+// "JAMDCK" and the format's digit: the fields of checkpoint_fields() below, as they are now.
+constexpr std::uint64_t kCheckpointMark = 0x4b43444d414a;  // "JAMDCK"
+constexpr std::uint64_t kCheckpointFormat = 2;
+constexpr std::uint64_t kCheckpointMagic = kCheckpointMark | (('0' + kCheckpointFormat) << 48);
 
-std::string comparable(RunConfig c) {
+RunConfig comparable(RunConfig c) {
     // Thread counts and directory do not change results; everything else must match to resume.
     c.output.threads = 0;
     c.dynamics.threads = 0;
-    c.output.directory = "";
-    return to_toml(c);
+    c.output.directory = RunConfig{}.output.directory;
+    return c;
+}
+
+// Whether TOML text (a run directory's config.toml or a checkpoint's copy) describes the same
+// run as `config`, compared by parsed values, so that a change of the printer or a key added
+// since (read back at its default) does not make a directory look foreign.
+bool same_run(const std::string& toml_text, const std::string& origin, const RunConfig& config) {
+    try {
+        return comparable(parse_config(toml_text, origin)) == comparable(config);
+    } catch (const InputError&) {
+        return false;  // a key this version does not know: another configuration
+    }
 }
 
 // The checkpoint's fields after its header, listed once for writing (BinaryWriter, const
@@ -164,6 +185,9 @@ private:
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
     void prepare_directory(RunOutcome& outcome);
+    /// Reads a finished run back from its summary.json, config.toml and states.csv (what a
+    /// results tree keeps); false when they are missing or describe another configuration.
+    bool read_finished_run();
     void start_fresh();
     void load_checkpoint();
     void write_checkpoint();
@@ -173,8 +197,21 @@ private:
     /// Starts decompression segment `segment`; false when its end would fall below φ_end.
     bool begin_segment(std::uint64_t segment);
     void advance_schedule();  // one step of a compression or decompression schedule
-    /// Quasistatic protocol: jumps affinely to φ = `phi` and relaxes there.
-    RelaxationResult jump_to(double phi);
+    /// Quasistatic protocol: jumps affinely to φ = `phi` and relaxes there by `relaxation`.
+    RelaxationResult jump_to(double phi, const RelaxationConfig& relaxation);
+    /// φ of decompression state m on the grid φ_max − m Δφ, and the last m above φ_end.
+    double grid_phi(std::uint64_t m) const;
+    std::uint64_t last_grid_index() const;
+    /// Quasistatic decompression with protocol.coarse_delta_phi: one coarse jump from the last
+    /// state; where the state changed too much over it (needs_refinement), the jump is undone
+    /// and the interval walked at delta_phi, so that states.csv holds the path actually taken.
+    void decompress_coarse_interval();
+    bool needs_refinement(std::uint64_t from, const StaticState& coarse) const;
+    /// Adds steps × N force evaluations to the current phase.
+    void count_steps(std::uint64_t steps);
+    /// What a static state is: the analysis of the relaxed `relaxed` (and its snapshot files).
+    StaticState measure_state(const Simulation& relaxed, std::uint64_t index,
+                              const RelaxationResult& r) const;
     /// Relaxes a copy of the branch (unless `relaxed` says the branch is already relaxed) and
     /// analyses it on a worker thread.
     void sample_state(std::uint64_t index, std::optional<RelaxationResult> relaxed = {});
@@ -182,6 +219,7 @@ private:
     /// The progress line; eta_seconds < 0 when unknown.
     void report_progress(double eta_seconds);
     void collect(bool wait_all);
+    void take_oldest_pending();
     void after_step();
     void check_health(const Observables& o) const;
     std::vector<BranchState> branch() const;
@@ -197,7 +235,11 @@ private:
     Cursor cursor_;
     std::string timeseries_;
     std::vector<StaticState> states_;
-    std::deque<std::future<StaticState>> pending_;
+    struct Pending {
+        std::future<StaticState> state;
+        bool relaxed_on_worker = false;  // its relaxation steps count as the branch's work
+    };
+    std::deque<Pending> pending_;
     std::chrono::steady_clock::time_point session_start_ = std::chrono::steady_clock::now();
     double session_wall_at_load_ = 0.0;
     std::chrono::steady_clock::time_point last_report_ = session_start_;
@@ -205,9 +247,33 @@ private:
     std::uint64_t last_checkpoint_step_ = 0;
 };
 
+bool Driver::read_finished_run() {
+    std::error_code ec;
+    for (const char* name : {"summary.json", "config.toml", "states.csv"}) {
+        if (!fs::exists(dir_ / name, ec)) return false;
+    }
+    const std::string config_path = path("config.toml");
+    if (!same_run(read_maybe_gzipped(config_path), config_path, config_)) return false;
+    const std::string summary_path = path("summary.json");
+    const auto summary = nlohmann::json::parse(read_maybe_gzipped(summary_path), nullptr, false);
+    if (summary.is_discarded() || !summary.is_object() || !summary.value("complete", false)) {
+        return false;
+    }
+    const std::string states_path = path("states.csv");
+    states_ = parse_static_state_csv(read_maybe_gzipped(states_path), states_path);
+    cursor_.phase = Phase::done;
+    cursor_.wall_seconds = summary.value("wall_seconds", 0.0);
+    return true;
+}
+
 void Driver::prepare_directory(RunOutcome& outcome) {
     std::error_code ec;
     const bool existed = fs::exists(dir_, ec);
+    if (existed && read_finished_run()) {
+        outcome.resumed = true;
+        outcome.already_complete = true;
+        return;
+    }
     if (existed && fs::exists(dir_ / "checkpoint.bin")) {
         load_checkpoint();
         outcome.resumed = true;
@@ -218,7 +284,7 @@ void Driver::prepare_directory(RunOutcome& outcome) {
         // A run killed before its first checkpoint leaves only its config: start it again.
         const bool same_run_unstarted =
             fs::exists(dir_ / "config.toml") &&
-            comparable(read_config(path("config.toml"))) == comparable(config_);
+            same_run(read_maybe_gzipped(path("config.toml")), path("config.toml"), config_);
         if (!same_run_unstarted) {
             throw InputError(fmt::format("output.directory = {}: exists and holds no resumable "
                                          "run of this configuration; choose another directory",
@@ -290,12 +356,34 @@ void Driver::advance_schedule() {
         (target - std::log(sim_->box().lengths().x)) / resolved_.time_step;
     sim_->step(strain_rate);
     ++cursor_.phase_steps;
+    count_steps(1);
     after_step();
 }
 
-RelaxationResult Driver::jump_to(double phi) {
+void Driver::count_steps(std::uint64_t steps) {
+    const std::uint64_t evaluations = steps * sim_->particles().size();
+    switch (cursor_.phase) {
+        case Phase::compress: cursor_.compression_evaluations += evaluations; break;
+        case Phase::relax_max: cursor_.relaxation_evaluations += evaluations; break;
+        case Phase::decompress: cursor_.decompression_evaluations += evaluations; break;
+        case Phase::done: break;
+    }
+}
+
+double Driver::grid_phi(std::uint64_t m) const {
+    return config_.protocol.phi_max - static_cast<double>(m) * config_.protocol.delta_phi;
+}
+
+std::uint64_t Driver::last_grid_index() const {
+    std::uint64_t m = 0;
+    while (grid_phi(m + 1) >= config_.protocol.phi_end - 1e-12) ++m;
+    return m;
+}
+
+RelaxationResult Driver::jump_to(double phi, const RelaxationConfig& relaxation) {
     sim_->deform(std::cbrt(sim_->packing_fraction() / phi));
-    const RelaxationResult r = relax(*sim_, config_.relaxation, resolved_.energy_scale);
+    const RelaxationResult r = relax(*sim_, relaxation, resolved_.energy_scale);
+    count_steps(r.steps);
     const Observables& o = r.final;
     check_health(o);
     append_timeseries(o);
@@ -408,62 +496,125 @@ void Driver::check_health(const Observables& o) const {
     }
 }
 
-void Driver::sample_state(std::uint64_t index, std::optional<RelaxationResult> relaxed) {
-    while (pending_.size() >= static_cast<std::size_t>(workers_)) {
-        states_.push_back(pending_.front().get());
-        pending_.pop_front();
+StaticState Driver::measure_state(const Simulation& relaxed, std::uint64_t index,
+                                  const RelaxationResult& r) const {
+    const Snapshot snap = relaxed.snapshot();
+    StateAnalysisOptions options;
+    options.large_diameter = 2.0 * config_.material.large_radius;
+    options.stiffness = config_.material.stiffness;
+    options.network_energy_floor = config_.relaxation.potential_floor * resolved_.energy_scale;
+    const StateAnalysis a = analyze_state(snap, resolved_.model, options);
+    StaticState s;
+    s.index = index;
+    s.branch_step = relaxed.step_count() - r.steps;
+    s.phi = a.phi;
+    s.pressure = a.pressure;
+    s.pressure_scaled = a.pressure_dimensionless;
+    s.kinetic_energy = a.kinetic_energy;
+    s.potential_energy = a.potential_energy;
+    s.contacts = a.contacts;
+    s.z = a.by_species.z_total();
+    const bool two = a.by_species.count > 1;
+    s.z_ll = a.by_species.z(0, 0);
+    s.z_ls = two ? a.by_species.z(0, 1) : 0.0;
+    s.z_sl = two ? a.by_species.z(1, 0) : 0.0;
+    s.z_ss = two ? a.by_species.z(1, 1) : 0.0;
+    s.z_mix = a.by_species.z_mix();
+    s.n_large = a.network[0].fraction;
+    s.n_small = two ? a.network[1].fraction : 0.0;
+    s.z_network = a.z_network;
+    s.rattlers = a.rattlers;
+    s.max_relative_overlap = a.max_relative_overlap;
+    s.relaxation_steps = r.steps;
+    s.converged = r.converged;
+    const auto every = config_.output.snapshot_every;
+    if (every > 0 && index % every == 0) {
+        const std::string stem = path(fmt::format("snapshots/state_{:04d}", index));
+        write_atomically(stem + ".dump", lammps_dump_text(snap, relaxed.step_count()));
+        write_atomically(stem + ".vtk", vtk_text(snap));
+        write_atomically(stem + ".data", lammps_data_text(snap, relaxed.step_count()));
     }
+    return s;
+}
+
+void Driver::sample_state(std::uint64_t index, std::optional<RelaxationResult> relaxed) {
+    while (pending_.size() >= static_cast<std::size_t>(workers_)) take_oldest_pending();
     auto job = [this, index, relaxed, copy = *sim_]() mutable {
         const RelaxationResult r =
             relaxed ? *relaxed : relax(copy, config_.relaxation, resolved_.energy_scale);
-        const Snapshot snap = copy.snapshot();
-        StateAnalysisOptions options;
-        options.large_diameter = 2.0 * config_.material.large_radius;
-        options.stiffness = config_.material.stiffness;
-        options.network_energy_floor =
-            config_.relaxation.potential_floor * resolved_.energy_scale;
-        const StateAnalysis a = analyze_state(snap, resolved_.model, options);
-        StaticState s;
-        s.index = index;
-        s.branch_step = copy.step_count() - r.steps;
-        s.phi = a.phi;
-        s.pressure = a.pressure;
-        s.pressure_scaled = a.pressure_dimensionless;
-        s.kinetic_energy = a.kinetic_energy;
-        s.potential_energy = a.potential_energy;
-        s.contacts = a.contacts;
-        s.z = a.by_species.z_total();
-        const bool two = a.by_species.count > 1;
-        s.z_ll = a.by_species.z(0, 0);
-        s.z_ls = two ? a.by_species.z(0, 1) : 0.0;
-        s.z_sl = two ? a.by_species.z(1, 0) : 0.0;
-        s.z_ss = two ? a.by_species.z(1, 1) : 0.0;
-        s.z_mix = a.by_species.z_mix();
-        s.n_large = a.network[0].fraction;
-        s.n_small = two ? a.network[1].fraction : 0.0;
-        s.z_network = a.z_network;
-        s.rattlers = a.rattlers;
-        s.max_relative_overlap = a.max_relative_overlap;
-        s.relaxation_steps = r.steps;
-        s.converged = r.converged;
-        const auto every = config_.output.snapshot_every;
-        if (every > 0 && index % every == 0) {
-            const std::string stem = path(fmt::format("snapshots/state_{:04d}", index));
-            write_atomically(stem + ".dump", lammps_dump_text(snap, copy.step_count()));
-            write_atomically(stem + ".vtk", vtk_text(snap));
-            write_atomically(stem + ".data", lammps_data_text(snap, copy.step_count()));
-        }
-        return s;
+        return measure_state(copy, index, r);
     };
-    pending_.push_back(std::async(std::launch::async, std::move(job)));
+    pending_.push_back({std::async(std::launch::async, std::move(job)), !relaxed});
+}
+
+void Driver::take_oldest_pending() {
+    Pending& oldest = pending_.front();
+    states_.push_back(oldest.state.get());
+    if (oldest.relaxed_on_worker) {
+        cursor_.decompression_evaluations +=
+            states_.back().relaxation_steps * sim_->particles().size();
+    }
+    pending_.pop_front();
+}
+
+bool Driver::needs_refinement(std::uint64_t from, const StaticState& coarse) const {
+    const ProtocolConfig& pc = config_.protocol;
+    auto state_at = [&](std::uint64_t m) -> const StaticState* {
+        for (auto s = states_.rbegin(); s != states_.rend(); ++s) {
+            if (s->index == m) return &*s;
+        }
+        return nullptr;
+    };
+    const StaticState* upper = state_at(from);
+    JAMDEM_ASSERT(upper != nullptr);
+    if (std::abs(coarse.n_large - upper->n_large) >= pc.refine_fraction_change ||
+        std::abs(coarse.n_small - upper->n_small) >= pc.refine_fraction_change) {
+        return true;
+    }
+    // The pressure falls linearly with φ while the network stays the same; a change of slope
+    // against the coarse interval above marks a change of the network (spheres leaving it, or
+    // its end at φ_J, where p reaches 0 inside the interval).
+    const auto k = static_cast<std::uint64_t>(std::llround(pc.coarse_delta_phi / pc.delta_phi));
+    const StaticState* above = from >= k ? state_at(from - k) : nullptr;
+    if (above == nullptr) return false;
+    const double slope_above =
+        (above->pressure_scaled - upper->pressure_scaled) / (above->phi - upper->phi);
+    const double slope = (upper->pressure_scaled - coarse.pressure_scaled) / (upper->phi - coarse.phi);
+    return std::abs(slope - slope_above) >= pc.refine_slope_change * std::abs(slope_above);
+}
+
+void Driver::decompress_coarse_interval() {
+    const ProtocolConfig& pc = config_.protocol;
+    collect(/*wait_all=*/true);  // the state at φ_max comes from a worker
+    const std::uint64_t from = cursor_.segment;
+    const std::uint64_t to = std::min(
+        from + static_cast<std::uint64_t>(std::llround(pc.coarse_delta_phi / pc.delta_phi)),
+        last_grid_index());
+    const Simulation saved = *sim_;
+    const std::size_t series_length = timeseries_.size();
+    const std::uint64_t evaluations_before = cursor_.decompression_evaluations;
+    const RelaxationResult r = jump_to(grid_phi(to), config_.relaxation);
+    StaticState coarse = measure_state(*sim_, to, r);
+    if (needs_refinement(from, coarse)) {
+        cursor_.discarded_evaluations += cursor_.decompression_evaluations - evaluations_before;
+        cursor_.decompression_evaluations = evaluations_before;
+        sim_.emplace(saved);
+        timeseries_.resize(series_length);
+        for (std::uint64_t m = from + 1; m <= to; ++m) {
+            const RelaxationResult fine = jump_to(grid_phi(m), config_.relaxation);
+            states_.push_back(measure_state(*sim_, m, fine));
+        }
+    } else {
+        states_.push_back(coarse);
+    }
+    cursor_.segment = to;
 }
 
 void Driver::collect(bool wait_all) {
     while (!pending_.empty() &&
-           (wait_all || pending_.front().wait_for(std::chrono::seconds(0)) ==
+           (wait_all || pending_.front().state.wait_for(std::chrono::seconds(0)) ==
                             std::future_status::ready)) {
-        states_.push_back(pending_.front().get());
-        pending_.pop_front();
+        take_oldest_pending();
     }
 }
 
@@ -482,7 +633,7 @@ void Driver::write_checkpoint() {
     const SimulationState st = sim_->state();
     BinaryWriter w;
     w.field(kCheckpointMagic);
-    w.field(comparable(config_));
+    w.field(to_toml(comparable(config_)));
     checkpoint_fields(w, st, cursor_, timeseries_, states_);
     write_atomically(path("checkpoint.bin"), w.bytes());
     last_checkpoint_step_ = sim_->step_count();
@@ -493,10 +644,18 @@ void Driver::load_checkpoint() {
     BinaryReader r(read_maybe_gzipped(origin), origin);
     std::uint64_t magic = 0;
     r.field(magic);
-    if (magic != kCheckpointMagic) throw InputError(origin + ": not a jamdem checkpoint");
+    if ((magic & 0xffffffffffff) != kCheckpointMark) {
+        throw InputError(origin + ": not a jamdem checkpoint");
+    }
+    if (magic != kCheckpointMagic) {
+        throw InputError(fmt::format(
+            "{}: checkpoint format {} (this jamdem reads format {}); finish the run with the "
+            "jamdem that wrote it, or delete the file to start the run afresh",
+            origin, static_cast<int>((magic >> 48) & 0xff) - '0', kCheckpointFormat));
+    }
     std::string stored;
     r.field(stored);
-    if (stored != comparable(config_)) {
+    if (!same_run(stored, origin, config_)) {
         throw InputError(fmt::format(
             "output.directory = {}: holds a run with a different configuration (see its "
             "config.toml); use another directory or the same configuration to resume",
@@ -522,6 +681,7 @@ void Driver::write_summary() {
     nlohmann::ordered_json j;
     j["program"] = "jamdem";
     j["version"] = std::string(version);
+    j["git_commit"] = std::string(git_commit());
     j["complete"] = true;
     j["seed"] = config_.system.seed;
     j["system"] = {{"large_particles", resolved_.large},
@@ -542,6 +702,13 @@ void Driver::write_summary() {
                                 {"restitution", reg.restitution}});
     }
     j["steps"] = sim_->step_count();
+    const std::uint64_t total = cursor_.compression_evaluations + cursor_.relaxation_evaluations +
+                                cursor_.decompression_evaluations + cursor_.discarded_evaluations;
+    j["force_evaluations"] = {{"compression", cursor_.compression_evaluations},
+                              {"relaxation_at_phi_max", cursor_.relaxation_evaluations},
+                              {"decompression", cursor_.decompression_evaluations},
+                              {"discarded", cursor_.discarded_evaluations},
+                              {"total", total}};
     std::size_t converged = 0;
     for (const auto& s : states_) converged += s.converged ? 1 : 0;
     j["static_states"] = {{"count", states_.size()}, {"converged", converged}};
@@ -561,6 +728,11 @@ RunOutcome Driver::execute() {
     }
     const bool quasistatic = config_.protocol.kind == ProtocolKind::quasistatic;
     const ProtocolConfig& pc = config_.protocol;
+    const bool adaptive = pc.coarse_delta_phi > 0.0;
+    RelaxationConfig compression_relaxation = config_.relaxation;
+    if (pc.compression_force_ratio > 0.0) {
+        compression_relaxation.force_ratio = pc.compression_force_ratio;
+    }
     // Quasistatic jumps checkpoint between relaxations, once output.checkpoint_every steps
     // have passed (dynamic schedules do so in after_step).
     auto checkpoint_when_due = [&] {
@@ -575,7 +747,8 @@ RunOutcome Driver::execute() {
                     const double jump = pc.compression_delta_phi > 0.0 ? pc.compression_delta_phi
                                                                        : pc.delta_phi;
                     while (pc.phi_max - sim_->packing_fraction() > 1e-9) {
-                        jump_to(std::min(sim_->packing_fraction() + jump, pc.phi_max));
+                        jump_to(std::min(sim_->packing_fraction() + jump, pc.phi_max),
+                                compression_relaxation);
                         checkpoint_when_due();
                     }
                 } else {
@@ -584,16 +757,33 @@ RunOutcome Driver::execute() {
                 cursor_.phase = Phase::relax_max;
                 write_checkpoint();
                 break;
-            case Phase::relax_max:
-                sample_state(0, relax(*sim_, config_.relaxation, resolved_.energy_scale));
-                cursor_.phase = begin_segment(1) ? Phase::decompress : Phase::done;
+            case Phase::relax_max: {
+                const RelaxationResult r = relax(*sim_, config_.relaxation, resolved_.energy_scale);
+                count_steps(r.steps);
+                sample_state(0, r);
+                if (adaptive) {
+                    cursor_.segment = 0;
+                    cursor_.phase = last_grid_index() > 0 ? Phase::decompress : Phase::done;
+                } else {
+                    cursor_.phase = begin_segment(1) ? Phase::decompress : Phase::done;
+                }
                 write_checkpoint();
                 break;
+            }
             case Phase::decompress:
+                if (adaptive) {
+                    decompress_coarse_interval();
+                    if (cursor_.segment == last_grid_index()) {
+                        cursor_.phase = Phase::done;
+                        write_checkpoint();
+                    } else {
+                        checkpoint_when_due();
+                    }
+                    break;
+                }
                 if (quasistatic) {
                     sample_state(cursor_.segment,
-                                 jump_to(pc.phi_max -
-                                         static_cast<double>(cursor_.segment) * pc.delta_phi));
+                                 jump_to(grid_phi(cursor_.segment), config_.relaxation));
                 } else {
                     while (cursor_.phase_steps < cursor_.phase_total) advance_schedule();
                     sample_state(cursor_.segment);

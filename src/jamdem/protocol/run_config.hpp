@@ -25,12 +25,14 @@ struct SystemConfig {
     double size_ratio = 1.0;          // δ = r_S / r_L, (0, 1]
     double x_small = 0.0;             // X_S, [0, 1]
     std::uint64_t seed = 1;
+    bool operator==(const SystemConfig&) const = default;
 };
 
 struct DynamicsConfig {
     double time_step = 0.0;  // [s]; 0 = t_c/50 of the fastest pair (contact/regime.hpp)
     double skin = 0.0;       // Verlet skin [m]; 0 = 0.5 d_S, as in the LAMMPS peer scripts
     int threads = 1;         // threads of one simulation; 0 = hardware threads; no effect on results
+    bool operator==(const DynamicsConfig&) const = default;
 };
 
 struct ProtocolConfig {
@@ -44,6 +46,16 @@ struct ProtocolConfig {
     double phi_end = 0.55;             // end of decompression
     double delta_phi = 0.002;          // spacing of static states (and quasistatic jumps)
     double compression_delta_phi = 0.0;  // quasistatic jumps up to φ_max; 0 = delta_phi
+    // Quasistatic only (docs/protocol.md, "Cost of a quasistatic branch"):
+    double compression_force_ratio = 0.0;  // FIRE tolerance of the jumps below φ_max, whose
+                                           // states are not analysed; 0 = relaxation.force_ratio
+    double coarse_delta_phi = 0.0;  // decompression states every this (a multiple of delta_phi),
+                                    // an interval redone at delta_phi where the state changes;
+                                    // 0 = every delta_phi
+    double refine_fraction_change = 0.02;  // redo when n_L or n_S changes by this or more,
+    double refine_slope_change = 0.25;     // or dp/dφ differs by this fraction or more from the
+                                           // coarse interval above (both 0: redo every one)
+    bool operator==(const ProtocolConfig&) const = default;
 };
 
 /// When a state counts as static (relaxed at fixed volume). damped: E_kin ≤ kinetic_ratio ·
@@ -60,6 +72,7 @@ struct RelaxationConfig {
     double potential_floor = 1e-16;
     std::uint64_t max_steps = 200000;
     std::uint64_t check_every = 100;
+    bool operator==(const RelaxationConfig&) const = default;
 };
 
 struct OutputConfig {
@@ -68,12 +81,14 @@ struct OutputConfig {
     std::uint64_t checkpoint_every = 500000;  // steps between checkpoints (also at phase ends)
     std::uint64_t snapshot_every = 10;       // every k-th static state gets a snapshot (0: none)
     int threads = 0;  // relaxation workers; 0 = hardware threads (the branch mostly waits on them)
+    bool operator==(const OutputConfig&) const = default;
 };
 
 /// Limits that stop a run going wrong (SimulationError with particle, step and advice).
 struct HealthConfig {
     double max_relative_overlap = 0.9;  // α / min(R_i, R_j); φ_max = 0.85 reaches 0.4-0.6
     std::uint64_t check_every = 1000;   // steps
+    bool operator==(const HealthConfig&) const = default;
 };
 
 struct RunConfig {
@@ -84,6 +99,7 @@ struct RunConfig {
     RelaxationConfig relaxation;
     HealthConfig health;
     OutputConfig output;
+    bool operator==(const RunConfig&) const = default;
 };
 
 }  // namespace jamdem

@@ -2,6 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
+#include <sstream>
+
+#include "jamdem/core/error.hpp"
+
 namespace jamdem {
 
 BranchState branch_state(const StaticState& s, bool large_present) {
@@ -23,6 +28,52 @@ std::string static_state_csv_row(const StaticState& s) {
         s.potential_energy, s.contacts, s.z, s.z_ll, s.z_ls, s.z_sl, s.z_ss, s.z_mix, s.n_large,
         s.n_small, s.z_network, s.rattlers, s.max_relative_overlap, s.relaxation_steps,
         s.converged ? 1 : 0);
+}
+
+std::vector<StaticState> parse_static_state_csv(const std::string& text, const std::string& origin) {
+    std::istringstream in(text);
+    std::string line;
+    if (!std::getline(in, line) || line + "\n" != static_state_csv_header()) {
+        throw InputError(origin + ": not a jamdem states.csv (its header differs)");
+    }
+    std::vector<StaticState> states;
+    for (std::size_t number = 2; std::getline(in, line); ++number) {
+        const char* p = line.data();
+        const char* const end = p + line.size();
+        std::size_t field = 0;
+        bool ok = true;
+        auto next = [&](auto& value) {
+            if (!ok) return;
+            const auto [stop, ec] = std::from_chars(p, end, value);
+            ok = ec == std::errc() && (stop == end || *stop == ',');
+            p = stop == end ? end : stop + 1;
+            ++field;
+        };
+        StaticState s;
+        std::uint64_t converged = 0;
+        next(s.index);
+        next(s.branch_step);
+        for (double* x : {&s.phi, &s.pressure, &s.pressure_scaled, &s.kinetic_energy,
+                          &s.potential_energy}) {
+            next(*x);
+        }
+        next(s.contacts);
+        for (double* x : {&s.z, &s.z_ll, &s.z_ls, &s.z_sl, &s.z_ss, &s.z_mix, &s.n_large,
+                          &s.n_small, &s.z_network}) {
+            next(*x);
+        }
+        next(s.rattlers);
+        next(s.max_relative_overlap);
+        next(s.relaxation_steps);
+        next(converged);
+        if (!ok || p != end || converged > 1) {
+            throw InputError(fmt::format("{}:{}: field {} is not a number of the states table",
+                                         origin, number, field));
+        }
+        s.converged = converged == 1;
+        states.push_back(s);
+    }
+    return states;
 }
 
 }  // namespace jamdem

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "jamdem/analysis/state_analysis.hpp"
 
@@ -38,5 +39,8 @@ BranchState branch_state(const StaticState& s, bool large_present);
 /// The CSV header and one row (full precision).
 std::string static_state_csv_header();
 std::string static_state_csv_row(const StaticState& s);
+/// The states of a states.csv text, as written above (bit for bit: %.17g round-trips).
+/// Throws InputError naming `origin` and the line when the text is not such a table.
+std::vector<StaticState> parse_static_state_csv(const std::string& text, const std::string& origin);
 
 }  // namespace jamdem

@@ -1,0 +1,220 @@
+// The cost-saving choices of a quasistatic branch (docs/protocol.md, "Cost of a quasistatic
+// branch"): adaptive decompression retraces the uniform branch wherever it refines and keeps
+// the jump inside the bracket that triggered the refinement; every force evaluation is counted;
+// a finished run is recognised from its summary.json, config.toml and states.csv alone.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "jamdem/core/error.hpp"
+#include "jamdem/io/config.hpp"
+#include "jamdem/protocol/run.hpp"
+#include "jamdem/version.hpp"
+
+namespace jamdem {
+namespace {
+
+namespace fs = std::filesystem;
+
+// N = 400 at δ = 0.5, X_S = 0.3, minimised every Δφ = 0.002 from 0.72 to 0.62: a branch with
+// a jump of n_L and n_S at φ_J ≈ 0.66 in a few seconds. No checkpoint inside the branch (each
+// one rebuilds the neighbour list, so that uniform and adaptive runs would differ in bits).
+RunConfig small_branch(const fs::path& dir, const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> overrides = {"output.directory=" + dir.string()};
+    overrides.insert(overrides.end(), extra.begin(), extra.end());
+    return parse_config(R"(
+        [system]
+        particles = 400
+        size_ratio = 0.5
+        x_small = 0.3
+        seed = 2
+        [protocol]
+        kind = "quasistatic"
+        phi_max = 0.72
+        phi_end = 0.62
+        delta_phi = 0.002
+        compression_delta_phi = 0.01
+        [output]
+        snapshot_every = 0
+        checkpoint_every = 1000000000
+    )", "test", overrides);
+}
+
+std::string read(const fs::path& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+nlohmann::json summary(const fs::path& dir) { return nlohmann::json::parse(read(dir / "summary.json")); }
+
+std::uint64_t total_evaluations(const nlohmann::json& j) {
+    const auto& e = j["force_evaluations"];
+    return e["compression"].get<std::uint64_t>() + e["relaxation_at_phi_max"].get<std::uint64_t>() +
+           e["decompression"].get<std::uint64_t>() + e["discarded"].get<std::uint64_t>();
+}
+
+class Adaptive : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        root_ = fs::temp_directory_path() / "jamdem_adaptive_test";
+        fs::remove_all(root_);
+        uniform_ = execute_run(small_branch(root_ / "uniform"));
+    }
+    static void TearDownTestSuite() { fs::remove_all(root_); }
+    static fs::path root_;
+    static RunOutcome uniform_;
+};
+fs::path Adaptive::root_;
+RunOutcome Adaptive::uniform_;
+
+// On a uniform branch every evaluation is one of the branch's steps (the relaxations are the
+// branch's own): the total is steps × N, split over the phases.
+TEST_F(Adaptive, UniformBranchCountsEveryStepOnce) {
+    const nlohmann::json j = summary(root_ / "uniform");
+    EXPECT_EQ(j["force_evaluations"]["total"].get<std::uint64_t>(), total_evaluations(j));
+    EXPECT_EQ(total_evaluations(j), j["steps"].get<std::uint64_t>() * 400);
+    EXPECT_GT(j["force_evaluations"]["compression"].get<std::uint64_t>(), 0u);
+    EXPECT_GT(j["force_evaluations"]["decompression"].get<std::uint64_t>(), 0u);
+    EXPECT_EQ(j["force_evaluations"]["discarded"].get<std::uint64_t>(), 0u);
+    EXPECT_EQ(j["git_commit"].get<std::string>(), std::string(git_commit()));
+}
+
+// Thresholds of 0 redo every coarse interval: each is walked from the same saved state as the
+// uniform branch walks it, so every state and time-series row is the uniform one, bit for bit,
+// and the discarded coarse jumps are counted on top.
+TEST_F(Adaptive, RefiningEveryIntervalRetracesTheUniformBranch) {
+    const fs::path dir = root_ / "always";
+    execute_run(small_branch(dir, {"protocol.coarse_delta_phi=0.01",
+                                   "protocol.refine_fraction_change=0",
+                                   "protocol.refine_slope_change=0"}));
+    EXPECT_EQ(read(dir / "states.csv"), read(root_ / "uniform" / "states.csv"));
+    EXPECT_EQ(read(dir / "timeseries.csv"), read(root_ / "uniform" / "timeseries.csv"));
+    const nlohmann::json a = summary(dir), u = summary(root_ / "uniform");
+    EXPECT_EQ(a["steps"], u["steps"]);
+    EXPECT_EQ(a["force_evaluations"]["decompression"], u["force_evaluations"]["decompression"]);
+    EXPECT_GT(a["force_evaluations"]["discarded"].get<std::uint64_t>(), 0u);
+}
+
+// With the default thresholds the flat parts are walked in coarse jumps and the jump of n_L at
+// φ_J is refined: φ_J is bracketed at the fine Δφ, within one coarse interval of the uniform
+// branch's, from fewer states and fewer decompression evaluations.
+TEST_F(Adaptive, KeepsTheJumpInsideARefinedBracket) {
+    const fs::path dir = root_ / "adaptive";
+    const RunOutcome adaptive =
+        execute_run(small_branch(dir, {"protocol.coarse_delta_phi=0.01"}));
+    const BranchAnalysis& a = adaptive.branch;
+    const BranchAnalysis& u = uniform_.branch;
+    ASSERT_EQ(u.status, JammingStatus::found);
+    ASSERT_EQ(a.status, JammingStatus::found);
+    std::printf("uniform φ_J = %.4f (%zu states), adaptive φ_J = %.4f (%zu states)\n", u.phi_j,
+                uniform_.states.size(), a.phi_j, adaptive.states.size());
+    EXPECT_NEAR(a.phi_j_resolution, 0.001, 1e-9);
+    EXPECT_LE(std::abs(a.phi_j - u.phi_j), 0.01);
+    EXPECT_LT(adaptive.states.size(), uniform_.states.size());
+    // The states lie on the uniform grid, densest first, and end at φ_end.
+    for (std::size_t k = 0; k < adaptive.states.size(); ++k) {
+        const StaticState& s = adaptive.states[k];
+        EXPECT_NEAR(s.phi, 0.72 - 0.002 * static_cast<double>(s.index), 1e-9);
+        if (k > 0) EXPECT_GT(s.index, adaptive.states[k - 1].index);
+    }
+    EXPECT_NEAR(adaptive.states.back().phi, 0.62, 1e-9);
+    const nlohmann::json j = summary(dir), uj = summary(root_ / "uniform");
+    EXPECT_LT(j["force_evaluations"]["decompression"].get<std::uint64_t>(),
+              uj["force_evaluations"]["decompression"].get<std::uint64_t>());
+    EXPECT_EQ(j["force_evaluations"]["total"].get<std::uint64_t>(), total_evaluations(j));
+}
+
+// A looser tolerance on the way up (its states are not analysed) costs fewer evaluations there;
+// the state at φ_max is then relaxed to the full tolerance.
+TEST_F(Adaptive, LooserCompressionCostsLessUpAndRelaxesAtTheTop) {
+    const fs::path dir = root_ / "loose";
+    const RunOutcome loose = execute_run(small_branch(dir, {"protocol.compression_force_ratio=0.01"}));
+    const nlohmann::json j = summary(dir), uj = summary(root_ / "uniform");
+    EXPECT_LT(j["force_evaluations"]["compression"].get<std::uint64_t>(),
+              uj["force_evaluations"]["compression"].get<std::uint64_t>());
+    EXPECT_GT(j["force_evaluations"]["relaxation_at_phi_max"].get<std::uint64_t>(), 0u);
+    ASSERT_FALSE(loose.states.empty());
+    EXPECT_TRUE(loose.states.front().converged);
+    EXPECT_EQ(loose.states.front().index, 0u);
+}
+
+// What a results tree keeps (summary.json, config.toml, states.csv; no checkpoint, no start)
+// is a finished run: read back, not recomputed, whatever the config file's layout; another
+// configuration is refused.
+TEST_F(Adaptive, FinishedRunIsRecognisedFromItsKeptFiles) {
+    const fs::path dir = root_ / "kept";
+    fs::create_directories(dir);
+    for (const char* name : {"summary.json", "config.toml", "states.csv"}) {
+        fs::copy_file(root_ / "uniform" / name, dir / name);
+    }
+    // The same values written differently: only the keys that differ from the defaults.
+    std::ofstream(dir / "config.toml")
+        << "[system]\nparticles = 400\nsize_ratio = 0.5\nx_small = 0.3\nseed = 2\n"
+           "[protocol]\nkind = \"quasistatic\"\nphi_max = 0.72\nphi_end = 0.62\n"
+           "delta_phi = 0.002\ncompression_delta_phi = 0.01\n"
+           "[output]\nsnapshot_every = 0\ncheckpoint_every = 1000000000\n"
+           "directory = \"elsewhere\"\nthreads = 7\n";
+    const RunOutcome again = execute_run(small_branch(dir));
+    EXPECT_TRUE(again.already_complete);
+    EXPECT_FALSE(fs::exists(dir / "checkpoint.bin"));
+    ASSERT_EQ(again.states.size(), uniform_.states.size());
+    for (std::size_t k = 0; k < again.states.size(); ++k) {
+        EXPECT_EQ(again.states[k].phi, uniform_.states[k].phi);
+        EXPECT_EQ(again.states[k].pressure, uniform_.states[k].pressure);
+        EXPECT_EQ(again.states[k].n_small, uniform_.states[k].n_small);
+        EXPECT_EQ(again.states[k].converged, uniform_.states[k].converged);
+    }
+    EXPECT_EQ(again.branch.phi_j, uniform_.branch.phi_j);
+    EXPECT_THROW(execute_run(small_branch(dir, {"system.seed=3"})), InputError);
+}
+
+// A checkpoint of another format is refused with a message naming both formats.
+TEST_F(Adaptive, CheckpointOfAnotherFormatIsRefused) {
+    const fs::path dir = root_ / "old_format";
+    fs::copy(root_ / "uniform", dir, fs::copy_options::recursive);
+    fs::remove(dir / "summary.json");
+    std::fstream f(dir / "checkpoint.bin", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(6);
+    f.put('1');
+    f.close();
+    try {
+        execute_run(small_branch(dir));
+        FAIL() << "an old checkpoint was read";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("checkpoint format 1 (this jamdem reads format 2)"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(Config, CoarseDeltaPhiIsAMultipleOfDeltaPhiOnAQuasistaticBranch) {
+    auto message = [](const std::string& text) {
+        try {
+            parse_config(text, "bad.toml");
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_NE(message("[protocol]\nkind = \"quasistatic\"\ndelta_phi = 0.002\ncoarse_delta_phi = 0.005\n")
+                  .find("protocol.coarse_delta_phi = 0.005 must be 0 or a multiple ≥ 2 of "
+                        "protocol.delta_phi = 0.002"),
+              std::string::npos);
+    EXPECT_NE(message("[protocol]\ndelta_phi = 0.002\ncoarse_delta_phi = 0.01\n")
+                  .find("protocol.coarse_delta_phi needs protocol.kind = \"quasistatic\""),
+              std::string::npos);
+    EXPECT_EQ(message("[protocol]\nkind = \"quasistatic\"\ndelta_phi = 0.002\ncoarse_delta_phi = 0.01\n"),
+              "no error");
+    EXPECT_NE(message("[protocol]\ncompression_force_ratio = 1\n")
+                  .find("protocol.compression_force_ratio = 1 is outside the allowed range [0, 1)"),
+              std::string::npos);
+}
+
+}  // namespace
+}  // namespace jamdem
