@@ -39,4 +39,18 @@ sleep 1
 cmp -s <(table "$work/serial/points.csv") <(table "$work/killed/points.csv") \
     && echo "ok: killed and resumed sweep equals the straight one" || fail "resumed sweep differs"
 
+# A results tree as git keeps it (.gitignore: no checkpoint, start, time series or snapshots)
+# is complete: a sweep on it computes nothing and writes the same tables.
+cp -r "$work/serial" "$work/committed"
+find "$work/committed/points" \( -name checkpoint.bin -o -name start.data -o -name timeseries.csv \) -delete
+find "$work/committed/points" -name snapshots -type d -prune -exec rm -rf {} +
+sleep 1
+touch "$work/before"
+"$jamdem" sweep "${args[@]}" -j 1 -o "$work/committed" >/dev/null || fail "sweep on the kept files failed"
+[ -z "$(find "$work/committed/points" -newer "$work/before" -type f)" ] \
+    && echo "ok: a results tree without checkpoints is complete: nothing recomputed" \
+    || fail "a kept point was recomputed: $(find "$work/committed/points" -newer "$work/before" -type f | head -3)"
+cmp -s <(table "$work/serial/points.csv") <(table "$work/committed/points.csv") \
+    && echo "ok: its tables equal the straight sweep's" || fail "tables from the kept files differ"
+
 finish
