@@ -1,5 +1,6 @@
 add_executable(jamdem
   analyze.cpp
+  branch.cpp
   describe.cpp
   furnas.cpp
   main.cpp

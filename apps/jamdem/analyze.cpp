@@ -106,6 +106,7 @@ void run_analyze(const AnalyzeOptions& options) {
 
     nlohmann::json json_frames = nlohmann::json::array();
     std::vector<BranchState> branch;
+    BranchOptions branch_options;
     for (std::size_t k : selected(options.frame, frames.size())) {
         const Frame& f = frames[k];
         const StateAnalysis state = analyze_state(f.snapshot, model, options.analysis);
@@ -116,6 +117,7 @@ void run_analyze(const AnalyzeOptions& options) {
         entry["timestep"] = f.timestep;
         json_frames.push_back(std::move(entry));
         branch.push_back(branch_state(state));
+        if (state.network.size() > 1) branch_options.small_particles = state.network[1].particles;
     }
 
     nlohmann::json summary = {{"files", options.files}, {"frames", json_frames}};
@@ -129,7 +131,7 @@ void run_analyze(const AnalyzeOptions& options) {
                                              branch[k].phi));
             }
         }
-        const BranchAnalysis result = analyze_branch(branch);
+        const BranchAnalysis result = analyze_branch(branch, branch_options);
         fmt::print("branch of {} states:\n{}", branch.size(), format_branch(result));
         summary["branch"] = to_json(result);
     }

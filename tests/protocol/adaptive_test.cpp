@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 
 #include "jamdem/core/error.hpp"
 #include "jamdem/io/config.hpp"
@@ -62,7 +63,8 @@ std::uint64_t total_evaluations(const nlohmann::json& j) {
 class Adaptive : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        root_ = fs::temp_directory_path() / "jamdem_adaptive_test";
+        // One directory per process: CTest runs each test of the suite in its own process.
+        root_ = fs::temp_directory_path() / ("jamdem_adaptive_test_" + std::to_string(getpid()));
         fs::remove_all(root_);
         uniform_ = execute_run(small_branch(root_ / "uniform"));
     }

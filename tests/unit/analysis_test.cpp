@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "jamdem/analysis/contacts.hpp"
 #include "jamdem/analysis/furnas.hpp"
@@ -272,7 +273,7 @@ TEST(Jamming, BranchWithASecondJump) {
     EXPECT_NEAR(b.phi_jc_resolution, 0.005, 1e-12);
     EXPECT_NEAR(b.n_small_star, 0.02 + 0.2 * 0.08 + 0.55, 1e-12);
     EXPECT_NEAR(b.second_jump, 0.55 + 0.002, 1e-12);
-    EXPECT_NEAR(b.continuous_rise, 0.002, 1e-12);
+    EXPECT_NEAR(b.window_rise, 0.55 + 5 * 0.002, 1e-12);
 }
 
 TEST(Jamming, BranchWithoutASecondJump) {
@@ -283,8 +284,9 @@ TEST(Jamming, BranchWithoutASecondJump) {
     EXPECT_FALSE(b.second_transition);
 }
 
-TEST(Jamming, SecondJumpMustStandOutOfTheContinuousRise) {
-    // n_S rises by 0.02 per state; one interval adds `extra` on top.
+TEST(Jamming, SecondJumpMustHoldMostOfItsWindowsRise) {
+    // n_S rises by 0.02 per state; one interval adds `extra` on top. Over the window of 5
+    // intervals around it the rise is 0.1 + extra, so the jump holds half of it from 0.06 on.
     auto branch = [](double extra) {
         std::vector<BranchState> states;
         for (int k = 0; k <= 10; ++k) {
@@ -294,17 +296,24 @@ TEST(Jamming, SecondJumpMustStandOutOfTheContinuousRise) {
         states.insert(states.begin(), BranchState{0.64, 0.0, 0.0, 0.0, 0.0});
         return states;
     };
-    // Jump 0.02 + 0.035 = 2.75× the rise (above the 0.05 floor): not distinguishable with the
-    // default factor 3.
-    EXPECT_FALSE(analyze_branch(branch(0.035)).second_transition);
-    // Jump 0.02 + 0.05 = 3.5× the rise and above the 0.05 floor: a second transition.
-    const BranchAnalysis b = analyze_branch(branch(0.05));
+    const BranchAnalysis spread = analyze_branch(branch(0.05));
+    EXPECT_NEAR(spread.second_jump, 0.07, 1e-12);
+    EXPECT_NEAR(spread.window_rise, 0.15, 1e-12);
+    EXPECT_FALSE(spread.second_transition);
+    const BranchAnalysis b = analyze_branch(branch(0.07));
     EXPECT_TRUE(b.second_transition);
     EXPECT_NEAR(b.phi_jc, 0.705, 1e-12);
-    // A steep but tiny jump stays below the absolute floor.
+    // A concentrated but small jump stays below the absolute floor.
     BranchOptions strict;
     strict.min_jump = 0.1;
-    EXPECT_FALSE(analyze_branch(branch(0.05), strict).second_transition);
+    EXPECT_FALSE(analyze_branch(branch(0.07), strict).second_transition);
+    // ... and below the binomial noise of a handful of small spheres: √(2 n (1 − n) / 100) at
+    // n = 0.185 (the interval's mid-value) is 0.055, five of them 0.27.
+    BranchOptions few;
+    few.small_particles = 100;
+    const BranchAnalysis noisy = analyze_branch(branch(0.07), few);
+    EXPECT_NEAR(noisy.noise, std::sqrt(2.0 * 0.185 * 0.815 / 100.0), 1e-12);
+    EXPECT_FALSE(noisy.second_transition);
 }
 
 TEST(Jamming, SteepRiseRightAboveJammingIsTheFirstJumpNotASecond) {
@@ -321,14 +330,13 @@ TEST(Jamming, SteepRiseRightAboveJammingIsTheFirstJumpNotASecond) {
     EXPECT_FALSE(b.second_transition) << "φ_J^c = " << b.phi_jc;
     BranchOptions no_skip;
     no_skip.skip_first_intervals = 0;
-    no_skip.join_factor = 0.0;
     EXPECT_TRUE(analyze_branch(states, no_skip).second_transition);
 }
 
-TEST(Jamming, SmallSpheresAlreadyInTheNetworkAtJammingMakeNoSecondTransition) {
+TEST(Jamming, TailOfTheFirstRiseSpreadOverIntervalsIsNoSecondTransition) {
     // The quick diagram's δ = 0.5, X_S = 0.1 (Δφ = 0.005): n_S = 0.66 at φ_J, and the tail of
-    // that first rise spans two intervals, the second adding 0.068 — steeper than 3× the
-    // continuous rise and above the floor, but fewer small spheres than joined at φ_J.
+    // that first rise spans several intervals, the largest adding 0.068 — 42 % of the rise over
+    // the five intervals around it: a smooth rise, resolved by this Δφ.
     const std::vector<double> n_small = {0.659, 0.693, 0.761, 0.783, 0.809, 0.835,
                                          0.854, 0.863, 0.882, 0.895, 0.913, 0.925};
     std::vector<BranchState> states = {{0.665, 0.0, 0.0, 0.0, 0.0}};
@@ -339,11 +347,66 @@ TEST(Jamming, SmallSpheresAlreadyInTheNetworkAtJammingMakeNoSecondTransition) {
     const BranchAnalysis b = analyze_branch(states);
     EXPECT_NEAR(b.phi_jc, 0.6775, 1e-12);
     EXPECT_NEAR(b.second_jump, 0.068, 1e-12);
+    EXPECT_NEAR(b.window_rise, 0.854 - 0.693, 1e-12);
     EXPECT_FALSE(b.second_transition);
-    BranchOptions no_join_rule;
-    no_join_rule.join_factor = 0.0;
-    EXPECT_TRUE(analyze_branch(states, no_join_rule).second_transition);
+    BranchOptions loose;
+    loose.concentration = 0.4;
+    EXPECT_TRUE(analyze_branch(states, loose).second_transition);
 }
+
+// The criterion on synthetic branches with the noise of real ones: n_S sampled binomially
+// from N_S small spheres at the reference points' N_S, on a grid of Δφ = 0.002 above φ_J =
+// 0.70, with a slow background rise and, at φ_c = 0.801, either a step of height A or a
+// logistic rise of the same A whose 10-90 % width is w. A step is found at every A ≥ 0.1;
+// a rise with w ≥ 5 Δφ never is; sampled coarser (Δφ = w) the same rise looks like a step.
+class SyntheticBranches : public ::testing::TestWithParam<std::size_t> {
+protected:
+    // shape(φ) ∈ [0, 1]: the transition's share of the rise at φ.
+    template <class Shape>
+    static BranchAnalysis analyze(std::size_t small, double amplitude, double spacing,
+                                  Shape shape, std::uint64_t seed) {
+        std::mt19937_64 rng(seed);
+        std::vector<BranchState> states = {{0.70 - 0.5 * spacing, 0.0, 0.0, 0.0, 0.0}};
+        for (double phi = 0.70 + 0.5 * spacing; phi < 0.90; phi += spacing) {
+            const double p = 0.05 + 0.3 * (phi - 0.70) + amplitude * shape(phi);
+            std::binomial_distribution<std::size_t> draw(small, std::clamp(p, 0.0, 1.0));
+            const double n_small = static_cast<double>(draw(rng)) / static_cast<double>(small);
+            states.push_back({phi, 1.0, n_small, 6.5, phi - 0.70});
+        }
+        BranchOptions options;
+        options.small_particles = small;
+        return analyze_branch(states, options);
+    }
+    static double step(double phi) { return phi > 0.801 ? 1.0 : 0.0; }
+    static auto sigmoid(double width) {
+        const double scale = width / (2.0 * std::log(9.0));  // 10-90 % width of the logistic
+        return [scale](double phi) { return 1.0 / (1.0 + std::exp(-(phi - 0.801) / scale)); };
+    }
+};
+
+TEST_P(SyntheticBranches, StepIsFoundAndSmoothRiseIsNot) {
+    const std::size_t small = GetParam();
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+        for (double amplitude : {0.1, 0.3, 0.6}) {
+            const BranchAnalysis s = analyze(small, amplitude, 0.002, step, seed);
+            EXPECT_TRUE(s.second_transition) << "N_S " << small << ", A " << amplitude;
+            EXPECT_NEAR(s.phi_jc, 0.801, 0.002);
+            for (double width : {0.01, 0.02, 0.04}) {
+                const BranchAnalysis r = analyze(small, amplitude, 0.002, sigmoid(width), seed);
+                EXPECT_FALSE(r.second_transition)
+                    << "N_S " << small << ", A " << amplitude << ", w " << width
+                    << ": jump " << r.second_jump << " of " << r.window_rise;
+            }
+        }
+        const BranchAnalysis coarse = analyze(small, 0.3, 0.01, sigmoid(0.01), seed);
+        EXPECT_TRUE(coarse.second_transition) << "a rise of w = Δφ is a step at that Δφ";
+    }
+}
+
+// N_S at the six reference points of docs/results.md (N = 6000): δ = 0.15 with X_S = 0.10,
+// 0.14, 0.20, 0.30; δ = 0.2, X_S = 0.20; δ = 0.28, X_S = 0.14.
+INSTANTIATE_TEST_SUITE_P(ReferencePoints, SyntheticBranches,
+                         ::testing::Values(5823, 5878, 5920, 5953, 5814, 5287));
 
 TEST(Jamming, RiseAtTheDensestEndIsNotASecondTransition) {
     // n_S grows slowly, then steeply in the last interval below φ_max: no plateau follows, so

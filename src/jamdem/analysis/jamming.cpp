@@ -30,16 +30,6 @@ double pressure_zero(const std::vector<BranchState>& states, std::size_t first,
     return mean_phi - mean_p / slope;
 }
 
-double median(std::vector<double> values) {
-    const std::size_t mid = values.size() / 2;
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid),
-                     values.end());
-    const double upper = values[mid];
-    if (values.size() % 2 == 1) return upper;
-    return 0.5 * (upper + *std::max_element(values.begin(),
-                                            values.begin() + static_cast<std::ptrdiff_t>(mid)));
-}
-
 }  // namespace
 
 BranchAnalysis analyze_branch(const std::vector<BranchState>& states,
@@ -78,40 +68,44 @@ BranchAnalysis analyze_branch(const std::vector<BranchState>& states,
         out.phi_j_pressure = out.pressure_fit ? zero : 0.0;
     }
 
-    // Second transition: the steepest rise of n_S between consecutive jammed states, compared
-    // with what the median slope of the other intervals (the continuous rise) gives over it.
-    // The interval that starts at the first jammed state is skipped: its rise is the tail of
-    // the first jump (at δ ≳ 0.3 n_S keeps climbing steeply right above φ_J), not a second one.
+    // Second transition: the largest rise of n_S over one interval between consecutive jammed
+    // states, against the largest rise over `window` consecutive intervals that hold it. The
+    // interval that starts at the first jammed state is skipped: its rise is the tail of the
+    // first jump (at δ ≳ 0.3 n_S keeps climbing steeply right above φ_J), not a second one.
     // The densest interval is not a candidate either: a rise there cannot be told from one that
-    // goes on above φ_max (no plateau is seen after it), but its slope joins the median.
+    // goes on above φ_max (no plateau is seen after it), but it may lie in a window.
     const std::size_t intervals = jammed_count - 1;
     const std::size_t skip = options.skip_first_intervals;
-    if (intervals < skip + 4) return out;
+    const std::size_t window = std::max<std::size_t>(options.window, 1);
+    if (intervals < skip + window || intervals < skip + 2) return out;
     out.second_candidate = true;
-    std::vector<double> slopes(intervals);
+    auto n_small_at = [&](std::size_t k) { return states[first_jammed + k].n_small; };
     std::size_t steepest = skip;
-    for (std::size_t k = skip; k < intervals; ++k) {
-        const BranchState& lo = states[first_jammed + k];
-        const BranchState& hi = states[first_jammed + k + 1];
-        slopes[k] = (hi.n_small - lo.n_small) / (hi.phi - lo.phi);
-    }
     for (std::size_t k = skip; k + 1 < intervals; ++k) {
-        if (slopes[k] > slopes[steepest]) steepest = k;
+        if (n_small_at(k + 1) - n_small_at(k) > n_small_at(steepest + 1) - n_small_at(steepest)) {
+            steepest = k;
+        }
+    }
+    // Windows [first, first + window) of candidate intervals that contain the steepest one.
+    const std::size_t lowest = steepest + 1 >= skip + window ? steepest + 1 - window : skip;
+    const std::size_t highest = std::min(steepest, intervals - window);
+    out.window_rise = -1.0;
+    for (std::size_t first = lowest; first <= highest; ++first) {
+        out.window_rise = std::max(out.window_rise, n_small_at(first + window) - n_small_at(first));
     }
     const BranchState& before = states[first_jammed + steepest];
     const BranchState& after = states[first_jammed + steepest + 1];
-    std::vector<double> others;
-    for (std::size_t k = skip; k < intervals; ++k) {
-        if (k != steepest) others.push_back(slopes[k]);
-    }
     out.phi_jc = 0.5 * (before.phi + after.phi);
     out.phi_jc_resolution = 0.5 * (after.phi - before.phi);
     out.n_small_star = after.n_small;
     out.second_jump = after.n_small - before.n_small;
-    out.continuous_rise = std::max(0.0, median(others)) * (after.phi - before.phi);
-    out.second_transition = out.second_jump > options.min_jump &&
-                            out.second_jump > options.jump_factor * out.continuous_rise &&
-                            out.second_jump > options.join_factor * out.n_small;
+    if (options.small_particles > 0) {
+        const double n = std::clamp(0.5 * (before.n_small + after.n_small), 0.0, 1.0);
+        out.noise = std::sqrt(2.0 * n * (1.0 - n) / static_cast<double>(options.small_particles));
+    }
+    out.second_transition = out.second_jump >= options.min_jump &&
+                            out.second_jump >= options.significance * out.noise &&
+                            out.second_jump >= options.concentration * out.window_rise;
     return out;
 }
 

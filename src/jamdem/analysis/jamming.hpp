@@ -1,9 +1,11 @@
 #pragma once
 /// The two jamming densities along a decompression branch (Petit et al., PRL 125, 215501
 /// (2020)): φ_J, where the large-particle force network vanishes, and φ_J^c, where the small
-/// particles join the already jammed network in a second jump of n_S (the maximum of
-/// ∂n_S/∂φ above φ_J). A pure function of per-state records; the criteria, and when a second
-/// jump counts as "not distinguishable from the continuous rise", are in docs/analysis.md.
+/// particles join the already jammed network in a second jump of n_S. A pure function of
+/// per-state records. The second jump is told from a smooth rise by refinement: a
+/// discontinuity keeps its height as Δφ shrinks, a rise of width w does not once Δφ ≤ w/5, so
+/// a jump counts only when one interval holds most of the rise over the `window` intervals
+/// around it (docs/analysis.md, "φ_J^c and the second transition").
 ///
 /// Precondition: states sorted by increasing φ, φ strictly increasing.
 #include <cstddef>
@@ -23,11 +25,13 @@ struct BranchState {
 struct BranchOptions {
     double unjammed_n_large = 0.0;  // a state is unjammed when n_L ≤ this (network vanished)
     std::size_t pressure_fit_points = 5;  // jammed states just above φ_J in the fit p ∝ φ − φ_J
-    double jump_factor = 3.0;  // second jump: Δn_S > jump_factor × the continuous rise over it
-    double min_jump = 0.05;    // and Δn_S > min_jump (an absolute floor against noise)
-    double join_factor = 1.0;  // and Δn_S > join_factor × n_S at φ_J: more small spheres join at
-                               // φ_J^c than with the large network at φ_J
     std::size_t skip_first_intervals = 1;  // intervals right above φ_J belong to the first jump
+    std::size_t window = 5;      // k: the jump is compared with the rise over k intervals
+    double concentration = 0.5;  // second jump: Δn_S ≥ this × the rise over its window
+    double min_jump = 0.05;      // and Δn_S ≥ this (an absolute floor: avalanches of a few
+                                 // small spheres are jumps too, but not a transition)
+    double significance = 5.0;   // and Δn_S ≥ this × the binomial noise of two n_S values
+    std::size_t small_particles = 0;  // N_S for that noise; 0: unknown, not tested
 };
 
 enum class JammingStatus {
@@ -52,12 +56,13 @@ struct BranchAnalysis {
     std::size_t pressure_points = 0;
 
     bool second_transition = false;
-    bool second_candidate = false;  // at least 3 jammed intervals to look for a second jump
-    double phi_jc = 0.0;            // midpoint of the interval of steepest n_S rise
-    double phi_jc_resolution = 0.0; // half that interval's width
+    bool second_candidate = false;  // at least skip_first_intervals + window jammed intervals
+    double phi_jc = 0.0;            // midpoint of the interval of largest n_S rise
+    double phi_jc_resolution = 0.0; // half that interval's width: the branch's Δφ there
     double n_small_star = 0.0;      // n_S* after the jump (upper end of the interval)
     double second_jump = 0.0;       // Δn_S over that interval
-    double continuous_rise = 0.0;   // median slope of the other intervals × its width
+    double window_rise = 0.0;       // largest rise of n_S over `window` intervals holding it
+    double noise = 0.0;             // binomial noise of Δn_S, √(2 n (1 − n) / N_S); 0: unknown
 };
 
 /// φ_J, its pressure cross-check and the second transition of one branch.

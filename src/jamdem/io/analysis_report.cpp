@@ -76,7 +76,8 @@ nlohmann::json to_json(const BranchAnalysis& b) {
                                 {"phi_jc_resolution", b.phi_jc_resolution},
                                 {"n_small_star", b.n_small_star},
                                 {"jump", b.second_jump},
-                                {"continuous_rise", b.continuous_rise}};
+                                {"window_rise", b.window_rise},
+                                {"noise", b.noise}};
     }
     return out;
 }
@@ -128,10 +129,14 @@ std::string format_branch(const BranchAnalysis& b) {
                                         b.pressure_points, b.phi_j_pressure)
                           : std::string("  pressure fit: not possible (fewer than 2 jammed states, or p not rising)\n");
     if (!b.second_candidate) return out + "  second transition: too few jammed states to tell\n";
-    out += fmt::format("  steepest rise of n_S: phi = {:.6f} ± {:.6f}, jump {:.4f} to n_S* = "
-                       "{:.4f} (continuous rise over it {:.4f})\n",
+    out += fmt::format("  largest rise of n_S: phi = {:.6f} ± {:.6f}, jump {:.4f} to n_S* = "
+                       "{:.4f}; rise over its window {:.4f}{}\n",
                        b.phi_jc, b.phi_jc_resolution, b.second_jump, b.n_small_star,
-                       b.continuous_rise);
+                       b.window_rise,
+                       b.noise > 0.0 ? fmt::format(", binomial noise {:.4f}", b.noise) : "");
+    out += fmt::format("  (a jump at this Δφ = {:.4g}: rises narrower than {:.4g} cannot be told "
+                       "from a step)\n",
+                       2.0 * b.phi_jc_resolution, 10.0 * b.phi_jc_resolution);
     out += b.second_transition ? fmt::format("  second transition: phi_J^c = {:.6f}\n", b.phi_jc)
                                : std::string("  no second transition\n");
     return out;

@@ -203,10 +203,14 @@ private:
     double grid_phi(std::uint64_t m) const;
     std::uint64_t last_grid_index() const;
     /// Quasistatic decompression with protocol.coarse_delta_phi: one coarse jump from the last
-    /// state; where the state changed too much over it (needs_refinement), the jump is undone
+    /// state; where the state changed over it (changes()), the jump is undone
     /// and the interval walked at delta_phi, so that states.csv holds the path actually taken.
     void decompress_coarse_interval();
-    bool needs_refinement(std::uint64_t from, const StaticState& coarse) const;
+    /// Whether the state changed from `upper` to `lower` (both on the grid, `lower` below):
+    /// n_L or n_S by protocol.refine_fraction_change, or dp/dφ against the interval from
+    /// `above` to `upper` (if any) by protocol.refine_slope_change.
+    bool changes(const StaticState& upper, const StaticState& lower, const StaticState* above) const;
+    const StaticState* state_at(std::uint64_t m) const;  // the state with index m, if any
     /// Adds steps × N force evaluations to the current phase.
     void count_steps(std::uint64_t steps);
     /// What a static state is: the analysis of the relaxed `relaxed` (and its snapshot files).
@@ -223,6 +227,7 @@ private:
     void after_step();
     void check_health(const Observables& o) const;
     std::vector<BranchState> branch() const;
+    BranchOptions branch_options() const;
 
     const RunConfig& config_;
     ResolvedRun resolved_;
@@ -557,57 +562,72 @@ void Driver::take_oldest_pending() {
     pending_.pop_front();
 }
 
-bool Driver::needs_refinement(std::uint64_t from, const StaticState& coarse) const {
+const StaticState* Driver::state_at(std::uint64_t m) const {
+    for (auto s = states_.rbegin(); s != states_.rend(); ++s) {
+        if (s->index == m) return &*s;
+    }
+    return nullptr;
+}
+
+bool Driver::changes(const StaticState& upper, const StaticState& lower,
+                     const StaticState* above) const {
     const ProtocolConfig& pc = config_.protocol;
-    auto state_at = [&](std::uint64_t m) -> const StaticState* {
-        for (auto s = states_.rbegin(); s != states_.rend(); ++s) {
-            if (s->index == m) return &*s;
-        }
-        return nullptr;
-    };
-    const StaticState* upper = state_at(from);
-    JAMDEM_ASSERT(upper != nullptr);
-    if (std::abs(coarse.n_large - upper->n_large) >= pc.refine_fraction_change ||
-        std::abs(coarse.n_small - upper->n_small) >= pc.refine_fraction_change) {
+    if (std::abs(lower.n_large - upper.n_large) >= pc.refine_fraction_change ||
+        std::abs(lower.n_small - upper.n_small) >= pc.refine_fraction_change) {
         return true;
     }
     // The pressure falls linearly with φ while the network stays the same; a change of slope
-    // against the coarse interval above marks a change of the network (spheres leaving it, or
-    // its end at φ_J, where p reaches 0 inside the interval).
-    const auto k = static_cast<std::uint64_t>(std::llround(pc.coarse_delta_phi / pc.delta_phi));
-    const StaticState* above = from >= k ? state_at(from - k) : nullptr;
+    // against the interval above marks a change of the network (spheres leaving it, or its
+    // end at φ_J, where p reaches 0 inside the interval).
     if (above == nullptr) return false;
     const double slope_above =
-        (above->pressure_scaled - upper->pressure_scaled) / (above->phi - upper->phi);
-    const double slope = (upper->pressure_scaled - coarse.pressure_scaled) / (upper->phi - coarse.phi);
+        (above->pressure_scaled - upper.pressure_scaled) / (above->phi - upper.phi);
+    const double slope = (upper.pressure_scaled - lower.pressure_scaled) / (upper.phi - lower.phi);
     return std::abs(slope - slope_above) >= pc.refine_slope_change * std::abs(slope_above);
 }
 
 void Driver::decompress_coarse_interval() {
     const ProtocolConfig& pc = config_.protocol;
     collect(/*wait_all=*/true);  // the state at φ_max comes from a worker
+    const auto k = static_cast<std::uint64_t>(std::llround(pc.coarse_delta_phi / pc.delta_phi));
     const std::uint64_t from = cursor_.segment;
-    const std::uint64_t to = std::min(
-        from + static_cast<std::uint64_t>(std::llround(pc.coarse_delta_phi / pc.delta_phi)),
-        last_grid_index());
+    const std::uint64_t to = std::min(from + k, last_grid_index());
+    auto walk_fine = [&] {
+        for (std::uint64_t m = from + 1; m <= to; ++m) {
+            const RelaxationResult fine = jump_to(grid_phi(m), config_.relaxation);
+            states_.push_back(measure_state(*sim_, m, fine));
+        }
+        cursor_.segment = to;
+    };
+    // Where the interval above was walked fine and changed over its whole width, the branch is
+    // inside a change: a coarse attempt would be discarded, so this one is walked fine too.
+    // Decided from the states alone, so a resumed run decides the same.
+    bool walked_fine_above = from >= k;
+    for (std::uint64_t m = from + 1 - std::min(from, k); walked_fine_above && m <= from; ++m) {
+        walked_fine_above = state_at(m) != nullptr;
+    }
+    if (walked_fine_above &&
+        changes(*state_at(from - k), *state_at(from), from >= 2 * k ? state_at(from - 2 * k) : nullptr)) {
+        walk_fine();
+        return;
+    }
     const Simulation saved = *sim_;
     const std::size_t series_length = timeseries_.size();
     const std::uint64_t evaluations_before = cursor_.decompression_evaluations;
     const RelaxationResult r = jump_to(grid_phi(to), config_.relaxation);
     StaticState coarse = measure_state(*sim_, to, r);
-    if (needs_refinement(from, coarse)) {
+    const StaticState* upper = state_at(from);
+    JAMDEM_ASSERT(upper != nullptr);
+    if (changes(*upper, coarse, from >= k ? state_at(from - k) : nullptr)) {
         cursor_.discarded_evaluations += cursor_.decompression_evaluations - evaluations_before;
         cursor_.decompression_evaluations = evaluations_before;
         sim_.emplace(saved);
         timeseries_.resize(series_length);
-        for (std::uint64_t m = from + 1; m <= to; ++m) {
-            const RelaxationResult fine = jump_to(grid_phi(m), config_.relaxation);
-            states_.push_back(measure_state(*sim_, m, fine));
-        }
+        walk_fine();
     } else {
         states_.push_back(coarse);
+        cursor_.segment = to;
     }
-    cursor_.segment = to;
 }
 
 void Driver::collect(bool wait_all) {
@@ -677,6 +697,12 @@ std::vector<BranchState> Driver::branch() const {
     return b;
 }
 
+BranchOptions Driver::branch_options() const {
+    BranchOptions options;
+    options.small_particles = resolved_.small;
+    return options;
+}
+
 void Driver::write_summary() {
     nlohmann::ordered_json j;
     j["program"] = "jamdem";
@@ -712,7 +738,7 @@ void Driver::write_summary() {
     std::size_t converged = 0;
     for (const auto& s : states_) converged += s.converged ? 1 : 0;
     j["static_states"] = {{"count", states_.size()}, {"converged", converged}};
-    j["jamming"] = to_json(analyze_branch(branch()));
+    j["jamming"] = to_json(analyze_branch(branch(), branch_options()));
     j["wall_seconds"] = cursor_.wall_seconds;
     write_atomically(path("summary.json"), j.dump(2) + "\n");
 }
@@ -721,7 +747,7 @@ RunOutcome Driver::execute() {
     RunOutcome outcome;
     prepare_directory(outcome);
     if (outcome.already_complete) {
-        outcome.branch = analyze_branch(branch());
+        outcome.branch = analyze_branch(branch(), branch_options());
         outcome.states = states_;
         outcome.wall_seconds = cursor_.wall_seconds;
         return outcome;
@@ -801,7 +827,7 @@ RunOutcome Driver::execute() {
         }
     }
     write_summary();
-    outcome.branch = analyze_branch(branch());
+    outcome.branch = analyze_branch(branch(), branch_options());
     outcome.states = states_;
     outcome.wall_seconds = cursor_.wall_seconds;
     return outcome;
