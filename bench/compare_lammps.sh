@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# jamdem against Debian's LAMMPS on the three peer cases (../shared/peers/lammps/README.md), side
+# jamdem against Debian's LAMMPS on the three peer cases (bench/peers/lammps/README.md), side
 # by side on this machine: in each repetition every case runs in LAMMPS (each neighbor style)
 # and then in jamdem, on the same core, so the two runs of a ratio are seconds apart and drifts
 # of the host hit both alike; the ratio reported is the median over repetitions. Same packings
@@ -7,7 +7,7 @@
 # Usage: bench/compare_lammps.sh [reps=3] [out.csv=bench/results/<host>.csv]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-peer=$(cd "$here/../shared/peers/lammps" && pwd)
+peer=$here/bench/peers/lammps
 reps=${1:-3}
 out=${2:-$here/bench/results/$(hostname -s | tr -c 'a-zA-Z0-9\n' '_').csv}
 work=$(mktemp -d)

@@ -1,5 +1,5 @@
 // Throughput of one full step (integration, list check, forces) on the three peer benchmark
-// cases of ../shared/peers/lammps/README.md: the very same relaxed φ = 0.70 packings that LAMMPS
+// cases of bench/peers/lammps/README.md: the very same relaxed φ = 0.70 packings that LAMMPS
 // runs, with the paper's parameters, the same dt and the same skin (0.5 d_S). Reported as
 // particle-steps per second (items_per_second). `hash` fingerprints the positions after 200
 // untimed steps, so a "faster" change that alters results shows up beside its timing (and the

@@ -396,9 +396,9 @@ TEST(Furnas, BranchesMeetAtTheClosedFormCrossing) {
 }
 
 TEST(Furnas, MatchesThePhysicsNotesTable) {
-    // ../shared/reference/physics-notes.md, "Furnas, δ → 0 (paper Eq. 1)". Its entries are
-    // rounded twice at X_S = 0.5 and 0.7 (0.78049 → 0.7805 → 0.781; 0.71749 → 0.718), so the
-    // band is one unit of the third decimal.
+    // Paper Eq. 1 at φ_RCP = 0.64 as tabulated to three decimals in the project's physics notes.
+    // Its entries are rounded twice at X_S = 0.5 and 0.7 (0.78049 → 0.7805 → 0.781; 0.71749 →
+    // 0.718), so the band is one unit of the third decimal.
     const std::pair<double, double> table[] = {
         {0.0, 0.640},  {0.05, 0.674}, {0.10, 0.711}, {0.15, 0.753}, {0.20, 0.800}, {0.265, 0.870},
         {0.30, 0.856}, {0.40, 0.816}, {0.50, 0.781}, {0.70, 0.718}, {1.0, 0.640}};

@@ -52,7 +52,7 @@ TEST(Regime, EveryPairWithASmallParticleIsOverdampedForSizeRatioBelowPoint46) {
 }
 
 TEST(Regime, DefaultTimeStepMatchesThePeerScriptsForTheBenchmarkCases) {
-    // ../shared/peers/lammps/bench.sh: dt = t_c/50 of the smallest pair, undamped if overdamped.
+    // bench/peers/lammps/bench.sh: dt = t_c/50 of the smallest pair, undamped if overdamped.
     EXPECT_NEAR(default_time_step(paper_regimes(0.15)) / 4.340082e-08, 1.0, 1e-6);
     EXPECT_NEAR(default_time_step(paper_regimes(0.5)) / 2.641290e-07, 1.0, 1e-6);
     const auto masses = paper_masses(1.0);

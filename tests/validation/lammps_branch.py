@@ -4,7 +4,7 @@
 jamdem makes the random start (start.data) and runs its dynamic protocol with the static-state
 relaxation switched off (relaxation.max_steps = 1), so that both engines are compared on the
 branch itself. LAMMPS reads start.data and runs the same schedule with the model of
-../shared/peers/lammps/common.lmp: the same compression steps at the same true strain rate,
+bench/peers/lammps/common.lmp: the same compression steps at the same true strain rate,
 the same decompression segments, a dump at the end of each. `jamdem analyze --branch` measures
 the LAMMPS dumps exactly as jamdem measures its own states. Writes DIR/comparison.csv,
 DIR/comparison.json and DIR/lammps_branch.png (pressure, Z, n_L against φ).

@@ -15,7 +15,7 @@ Snapshot read_lammps_data(const std::string& path);
 
 /// The text of a data file LAMMPS' read_data takes (atom_style sphere, with Velocities, 17
 /// digits, positions wrapped, ids = tag + 1, sorted by id). It declares at least 2 atom types,
-/// so that scripts written for the bidisperse system (../shared/peers/lammps/common.lmp groups
+/// so that scripts written for the bidisperse system (bench/peers/lammps/common.lmp groups
 /// type 2) also read a monodisperse state.
 std::string lammps_data_text(const Snapshot& snapshot, std::uint64_t timestep);
 
