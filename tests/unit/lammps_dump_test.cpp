@@ -185,25 +185,42 @@ TEST(LammpsDump, MalformedOrTruncatedFilesNameFileAndLine) {
 namespace jamdem {
 namespace {
 
-// jamdem's own snapshot dumps (17 digits, tag order) read back bit for bit.
+// jamdem's own snapshot dumps (17 digits, tag order) read back bit for bit, with the state's
+// velocities, and its contact counts and rattler flags as the extra columns.
 TEST(LammpsDump, JamdemSnapshotsRoundTripExactly) {
     Snapshot s = test::random_system(400, 0.4, 0.3, 0.6, 23);
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+        s.particles.velocity[i] = {1e-3 * double(i), -2e-3, 3e-3 / double(i + 1)};
+    }
+    const StateAnalysis a = analyze_state(s, make_contact_model({}, {1.0, 1.0}));
+    ASSERT_GT(a.contacts, 0u);
+    ASSERT_GT(a.rattlers, 0u);
     const std::string path = (std::filesystem::temp_directory_path() / "jamdem_roundtrip.dump").string();
     {
         std::ofstream out(path);
-        out << lammps_dump_text(s, 1234);
+        out << lammps_dump_text(s, a, 1234);
     }
     const auto frames = read_lammps_dump(path, {});
     ASSERT_EQ(frames.size(), 1u);
-    const Snapshot& back = frames[0].snapshot;
+    const DumpFrame& f = frames[0];
+    const Snapshot& back = f.snapshot;
     ASSERT_EQ(back.particles.size(), s.particles.size());
     EXPECT_EQ(back.box.lengths(), s.box.lengths());
+    ASSERT_EQ(f.extra_names, (std::vector<std::string>{"contacts", "rattler"}));
+    std::size_t rattlers = 0, ends = 0;
     for (std::size_t k = 0; k < back.particles.size(); ++k) {
         const Index tag = back.particles.tag[k];
         EXPECT_EQ(back.particles.position[k], s.box.wrap(s.particles.position[tag]));
+        EXPECT_EQ(back.particles.velocity[k], s.particles.velocity[tag]);
         EXPECT_EQ(back.particles.radius[k], s.particles.radius[tag]);
         EXPECT_EQ(back.particles.species[k], s.particles.species[tag]);
+        EXPECT_EQ(f.extra[0][k], a.contact_network.degree[tag]);
+        EXPECT_EQ(f.extra[1][k], a.rattler[tag]);
+        rattlers += static_cast<std::size_t>(f.extra[1][k]);
+        ends += static_cast<std::size_t>(f.extra[0][k]);
     }
+    EXPECT_EQ(rattlers, a.rattlers);
+    EXPECT_EQ(ends, 2 * a.contacts);
     std::filesystem::remove(path);
 }
 

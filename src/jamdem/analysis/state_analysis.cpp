@@ -1,5 +1,9 @@
 #include "jamdem/analysis/state_analysis.hpp"
 
+#include <cmath>
+#include <utility>
+#include <variant>
+
 #include "jamdem/dynamics/forces.hpp"
 
 namespace jamdem {
@@ -12,7 +16,7 @@ StateAnalysis analyze_state(const Snapshot& snapshot, const ContactModel& model,
     out.phi = solid_volume(p) / snapshot.box.volume();
 
     const PairList candidates = contact_candidates(snapshot, options.threshold);
-    const ContactNetwork contacts = find_contacts(snapshot, candidates, options.threshold);
+    ContactNetwork contacts = find_contacts(snapshot, candidates, options.threshold);
     out.contacts = contacts.pairs.size();
     out.by_species = count_by_species(p, contacts);
 
@@ -54,6 +58,34 @@ StateAnalysis analyze_state(const Snapshot& snapshot, const ContactModel& model,
         options.large_diameter > 0.0 ? options.large_diameter : 2.0 * largest_radius(p);
     out.stiffness = options.stiffness > 0.0 ? options.stiffness : linear_stiffness(model, 0, 0);
     out.pressure_dimensionless = out.pressure * out.large_diameter / out.stiffness;
+    out.rattler.resize(p.size());
+    for (Index i = 0; i < p.size(); ++i) out.rattler[i] = force_network.in_network[i] == 0 ? 1 : 0;
+    out.contact_network = std::move(contacts);
+    return out;
+}
+
+ContactForces contact_forces(const Snapshot& snapshot, const ContactModel& model,
+                             const ContactNetwork& network, double strain_rate) {
+    const Particles& p = snapshot.particles;
+    ContactForces out;
+    out.overlap.reserve(network.pairs.size());
+    out.force.reserve(network.pairs.size());
+    std::visit(
+        [&](const auto& law) {
+            // The pair loop's arithmetic (dynamics/forces.hpp), on the minimum image.
+            for (const auto& [i, j] : network.pairs) {
+                const Vec3 d = snapshot.box.minimum_image(p.position[i] - p.position[j]);
+                const double r = std::sqrt(norm2(d));
+                const double inverse_r = 1.0 / r;
+                const double overlap = p.radius[i] + p.radius[j] - r;
+                const double rate =
+                    -dot(d, p.velocity[i] - p.velocity[j]) * inverse_r - strain_rate * r;
+                out.overlap.push_back(overlap);
+                out.force.push_back(
+                    law.force(model.table(p.species[i], p.species[j]), overlap, rate));
+            }
+        },
+        model.law);
     return out;
 }
 

@@ -6,6 +6,7 @@
 /// (dynamics/forces.hpp, PairMode::measure) on the same candidate list as the contacts.
 ///
 /// Preconditions: positions wrapped; the model's table covers every species present.
+#include <cstdint>
 #include <vector>
 
 #include "jamdem/analysis/contacts.hpp"
@@ -49,11 +50,23 @@ struct StateAnalysis {
     double max_relative_overlap = 0.0;      // max α / min(R_i, R_j)
     double large_diameter = 0.0;            // d_L used [m]
     double stiffness = 0.0;                 // k_n used [N/m]
+    ContactNetwork contact_network;         // each contact (i < j) and each particle's count
+    std::vector<std::uint8_t> rattler;      // per particle: 1 for a rattler, 0 in the network
 };
 
 /// Measures one state. Throws InputError when the box is too small for the neighbor grid.
 StateAnalysis analyze_state(const Snapshot& snapshot, const ContactModel& model,
                             const StateAnalysisOptions& options = {});
+
+/// Overlap α = R_i + R_j − |r_ij| [m] and normal force f [N] (the law's force at α and the
+/// overlap rate, positive = repulsive: what the pair loop applies) of each contact of
+/// `network`, in its order.
+struct ContactForces {
+    std::vector<double> overlap;
+    std::vector<double> force;
+};
+ContactForces contact_forces(const Snapshot& snapshot, const ContactModel& model,
+                             const ContactNetwork& network, double strain_rate = 0.0);
 
 /// The record analyze_branch() reads: n_L (species 0; n_S when there are no large particles,
 /// so that a packing of small spheres alone jams too), n_S (species 1; 0 if absent), Z* and

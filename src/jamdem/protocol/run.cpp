@@ -449,8 +449,8 @@ void Driver::sample_state(std::uint64_t index, std::optional<RelaxationResult> r
         const auto every = config_.output.snapshot_every;
         if (every > 0 && index % every == 0) {
             const std::string stem = path(fmt::format("snapshots/state_{:04d}", index));
-            write_atomically(stem + ".dump", lammps_dump_text(snap, copy.step_count()));
-            write_atomically(stem + ".vtk", vtk_text(snap));
+            write_atomically(stem + ".dump", lammps_dump_text(snap, a, copy.step_count()));
+            write_atomically(stem + ".vtk", vtk_text(snap, a));
             write_atomically(stem + ".data", lammps_data_text(snap, copy.step_count()));
         }
         return s;
