@@ -23,9 +23,11 @@ find_package(Threads REQUIRED)
 # MPI is optional: with it, `mpirun -np K jamdem sweep ...` spreads the points over ranks.
 find_package(MPI COMPONENTS CXX)
 
-# Warnings and reproducibility flags for every jamdem target. -ffp-contract=off keeps results
-# bit-identical whether or not the compiler would fuse multiply-adds; -fno-math-errno lets sqrt
-# inline (jamdem never reads errno), with identical results.
+# Warnings and reproducibility flags for every jamdem target, each of which links it PRIVATE (a
+# consumer of the installed library gets none of them). -ffp-contract=off keeps results
+# bit-identical whether or not the compiler would fuse multiply-adds (the library also passes
+# it on to consumers: src/CMakeLists.txt); -fno-math-errno lets sqrt inline (jamdem never reads
+# errno), with identical results.
 add_library(jamdem_flags INTERFACE)
 target_compile_options(jamdem_flags INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -ffp-contract=off -fno-math-errno)
@@ -41,8 +43,10 @@ if(JAMDEM_SANITIZE_THREAD)
   target_link_options(jamdem_flags INTERFACE -fsanitize=thread)
 endif()
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 add_subdirectory(apps/jamdem)
+include(cmake/package.cmake)
 
 if(JAMDEM_BUILD_TESTS)
   enable_testing()

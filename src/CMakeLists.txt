@@ -28,12 +28,25 @@ add_library(jamdem_core
   jamdem/protocol/sweep.cpp
   jamdem/state/initial_packing.cpp
 )
-add_library(jamdem::core ALIAS jamdem_core)
+add_library(jamdem::jamdem ALIAS jamdem_core)
+# Installed as libjamdem.a and exported as jamdem::jamdem (the target keeps another name, as
+# the CLI is the target `jamdem`).
+set_target_properties(jamdem_core PROPERTIES EXPORT_NAME jamdem OUTPUT_NAME jamdem)
 target_include_directories(jamdem_core PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}
-  ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(jamdem_core PUBLIC fmt::fmt PRIVATE ZLIB::ZLIB tomlplusplus::tomlplusplus
-  nlohmann_json::nlohmann_json)
-target_link_libraries(jamdem_core PUBLIC jamdem_flags Threads::Threads)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # io/analysis_report.hpp returns nlohmann::json, so its users need the headers too.
-target_link_libraries(jamdem_core PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(jamdem_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE ZLIB::ZLIB tomlplusplus::tomlplusplus $<BUILD_INTERFACE:jamdem_flags>)
+# The public headers inline numerics (the pair loop of dynamics/forces.hpp, vectors, the box):
+# compiled in a consumer without contraction they give the library's bits.
+target_compile_options(jamdem_core PUBLIC -ffp-contract=off)
+
+install(TARGETS jamdem_core EXPORT jamdemTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY jamdem/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/jamdem
+  FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/jamdem/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/jamdem)

@@ -21,7 +21,7 @@ add_executable(jamdem_tests
 target_include_directories(jamdem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(jamdem_tests PRIVATE
   JAMDEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_link_libraries(jamdem_tests PRIVATE jamdem::core GTest::gtest_main)
+target_link_libraries(jamdem_tests PRIVATE jamdem::jamdem jamdem_flags GTest::gtest_main)
 gtest_discover_tests(jamdem_tests DISCOVERY_TIMEOUT 60)
 
 # The CLI as a user meets it: exit codes and one-line errors.
@@ -57,7 +57,7 @@ add_test(NAME python.plot_sweep
 # jamdem and Debian's LAMMPS on the same state to round-off (scripts/setup.sh installs lammps).
 add_executable(twin_steps lammps/twin_steps.cpp)
 target_include_directories(twin_steps PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(twin_steps PRIVATE jamdem::core fmt::fmt)
+target_link_libraries(twin_steps PRIVATE jamdem::jamdem jamdem_flags fmt::fmt)
 find_program(LAMMPS_EXECUTABLE lmp)
 if(LAMMPS_EXECUTABLE)
   add_test(NAME lammps.twin_steps
@@ -78,4 +78,13 @@ if(LAMMPS_EXECUTABLE)
               --lmp ${LAMMPS_EXECUTABLE})
     set_tests_properties(validation.lammps_branch_${name} PROPERTIES LABELS slow TIMEOUT 1800)
   endforeach()
+endif()
+
+# cmake --install into a temporary prefix; a consumer built with find_package and pkg-config.
+# Not with sanitizers: their flags stay private, so a plain consumer cannot link such a build.
+if(NOT (JAMDEM_SANITIZE OR JAMDEM_SANITIZE_THREAD))
+  add_test(NAME install.consumer
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+            ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer)
+  set_tests_properties(install.consumer PROPERTIES TIMEOUT 900)
 endif()

@@ -1,0 +1,7 @@
+cmake_minimum_required(VERSION 3.25)
+project(jamdem_consumer LANGUAGES CXX)
+find_package(jamdem 0.1 CONFIG REQUIRED)
+message(STATUS "jamdem package: ${jamdem_DIR}")
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE jamdem::jamdem)
+target_compile_features(consumer PRIVATE cxx_std_20)
