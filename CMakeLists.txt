@@ -6,6 +6,7 @@ option(JAMDEM_BUILD_BENCH "Build the Google Benchmark executable" ${PROJECT_IS_T
 option(JAMDEM_NATIVE "Optimise for the build machine (-march=native)" OFF)
 option(JAMDEM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(JAMDEM_SANITIZE_THREAD "Build with the thread sanitizer (data races between threads)" OFF)
+option(JAMDEM_BUILD_PYTHON "Build the Python module (needs pybind11 and Python's headers)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -46,6 +47,10 @@ endif()
 include(GNUInstallDirs)
 add_subdirectory(src)
 add_subdirectory(apps/jamdem)
+# A sanitized extension module cannot be loaded by a plain interpreter.
+if(JAMDEM_BUILD_PYTHON AND NOT (JAMDEM_SANITIZE OR JAMDEM_SANITIZE_THREAD))
+  add_subdirectory(python)
+endif()
 include(cmake/package.cmake)
 
 if(JAMDEM_BUILD_TESTS)

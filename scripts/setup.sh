@@ -3,7 +3,8 @@
 set -euo pipefail
 packages=(g++ cmake ninja-build pkg-config zlib1g-dev libfmt-dev libcli11-dev
           libtomlplusplus-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libopenmpi-dev openmpi-bin python3-matplotlib python3-numpy lammps)
+          libopenmpi-dev openmpi-bin python3-matplotlib python3-numpy lammps
+          pybind11-dev python3-dev python3-pytest python3-gsd python3-vtk9)
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -30,8 +30,11 @@ add_library(jamdem_core
 )
 add_library(jamdem::jamdem ALIAS jamdem_core)
 # Installed as libjamdem.a and exported as jamdem::jamdem (the target keeps another name, as
-# the CLI is the target `jamdem`).
-set_target_properties(jamdem_core PROPERTIES EXPORT_NAME jamdem OUTPUT_NAME jamdem)
+# the CLI is the target `jamdem`). Position-independent so that the Python module (a shared
+# object) can link it; -fno-semantic-interposition keeps the inlining of a non-PIC build.
+set_target_properties(jamdem_core PROPERTIES EXPORT_NAME jamdem OUTPUT_NAME jamdem
+                      POSITION_INDEPENDENT_CODE ON)
+target_compile_options(jamdem_core PRIVATE -fno-semantic-interposition)
 target_include_directories(jamdem_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>

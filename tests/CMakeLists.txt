@@ -53,6 +53,7 @@ endif()
 # The plotting script (python/plot_sweep.py) on synthetic sweeps, with Debian's matplotlib.
 add_test(NAME python.plot_sweep
   COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(python.plot_sweep PROPERTIES LABELS python)
 
 # jamdem and Debian's LAMMPS on the same state to round-off (scripts/setup.sh installs lammps).
 add_executable(twin_steps lammps/twin_steps.cpp)
@@ -87,4 +88,15 @@ if(NOT (JAMDEM_SANITIZE OR JAMDEM_SANITIZE_THREAD))
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
             ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer)
   set_tests_properties(install.consumer PROPERTIES TIMEOUT 900)
+endif()
+
+# The Python package (pytest; label python), on the build tree's package and CLI.
+if(TARGET _jamdem)
+  foreach(suite analysis files run snapshots examples)
+    add_test(NAME python.${suite}
+      COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+              ${CMAKE_CURRENT_SOURCE_DIR}/package/test_${suite}.py)
+    set_tests_properties(python.${suite} PROPERTIES LABELS python TIMEOUT 900
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;JAMDEM_CLI=$<TARGET_FILE:jamdem>")
+  endforeach()
 endif()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # cmake --install into a temporary prefix, then a consumer that sees only that prefix: built by
-# CMake (find_package(jamdem) → jamdem::jamdem) and by pkg-config.
+# CMake (find_package(jamdem) → jamdem::jamdem) and by pkg-config, and the Python package.
 # Usage: install_test.sh BUILD_DIR CONSUMER_SOURCE_DIR
 set -euo pipefail
 build=$1 consumer=$2
@@ -33,4 +33,10 @@ c++ -O2 "$consumer/main.cpp" -o "$prefix/pc-consumer" \
     $(PKG_CONFIG_PATH="$pc_dir" pkg-config --cflags --libs --static jamdem) || fail "pkg-config build"
 "$prefix/pc-consumer" || fail "pkg-config consumer"
 
-echo "ok: installed library, headers and CLI work from $prefix alone"
+# The Python package, where Debian's python3 looks below the prefix.
+site=$(cd "$prefix" && ls -d lib*/python3*/dist-packages | head -1)
+[ -f "$prefix/$site/jamdem/__init__.py" ] || fail "Python package not installed"
+(cd "$prefix" && PYTHONPATH="$prefix/$site" /usr/bin/python3 -c \
+    "import jamdem, sys; assert jamdem.__file__.startswith('$prefix'), jamdem.__file__; print('python', jamdem.__version__)") \
+    || fail "installed Python package does not import"
+echo "ok: installed library, headers, CLI and Python package work from $prefix alone"

@@ -15,7 +15,7 @@ namespace jamdem {
 std::string read_maybe_gzipped(const std::string& path) {
     gzFile file = gzopen(path.c_str(), "rb");
     if (file == nullptr) {
-        throw InputError(fmt::format("{}: cannot open ({})", path, std::strerror(errno)));
+        throw FileError(fmt::format("{}: cannot open ({})", path, std::strerror(errno)));
     }
     std::string content;
     char buffer[1 << 16];
@@ -26,7 +26,7 @@ std::string read_maybe_gzipped(const std::string& path) {
     const std::string reason = error != Z_OK && error != Z_STREAM_END ? message : "";
     gzclose(file);
     if (got < 0 || !reason.empty()) {
-        throw InputError(fmt::format("{}: read error ({})", path, reason));
+        throw FileError(fmt::format("{}: read error ({})", path, reason));
     }
     return content;
 }
@@ -39,13 +39,13 @@ void write_atomically(const std::string& path, const std::string& content) {
         out.flush();
         if (!out) {
             std::remove(temporary.c_str());
-            throw InputError(fmt::format("{}: cannot write", path));
+            throw FileError(fmt::format("{}: cannot write", path));
         }
     }
     if (std::rename(temporary.c_str(), path.c_str()) != 0) {
         const std::string reason = std::strerror(errno);
         std::remove(temporary.c_str());
-        throw InputError(fmt::format("{}: cannot write ({})", path, reason));
+        throw FileError(fmt::format("{}: cannot write ({})", path, reason));
     }
 }
 

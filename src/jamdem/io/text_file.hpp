@@ -4,11 +4,11 @@
 
 namespace jamdem {
 
-/// The file's content, decompressed if it is gzip. Throws InputError naming the file.
+/// The file's content, decompressed if it is gzip. Throws FileError naming the file.
 std::string read_maybe_gzipped(const std::string& path);
 
 /// Writes `content` to path.tmp, then renames it over `path`, so that a reader (or a run killed
-/// mid-write) never sees a partial file. Throws InputError naming the file on failure.
+/// mid-write) never sees a partial file. Throws FileError naming the file on failure.
 void write_atomically(const std::string& path, const std::string& content);
 
 }  // namespace jamdem

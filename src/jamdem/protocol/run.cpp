@@ -138,8 +138,9 @@ std::string timeseries_header() {
 class Driver {
 public:
     Driver(const RunConfig& config, ResolvedRun resolved,
-           const std::function<void(const RunProgress&)>& report)
-        : config_(config), resolved_(std::move(resolved)), report_(report),
+           const std::function<void(const RunProgress&)>& report,
+           const std::function<bool()>& cancelled)
+        : config_(config), resolved_(std::move(resolved)), report_(report), cancelled_(cancelled),
           dir_(config.output.directory) {
         // Automatic: as many workers as leave each a team of dynamics.threads, so that the
         // branch's team and the relaxing copies' teams do not crowd the cores (on 2 cores, 2
@@ -182,6 +183,8 @@ private:
     /// The progress line; eta_seconds < 0 when unknown.
     void report_progress(double eta_seconds);
     void collect(bool wait_all);
+    /// Throws RunCancelled, once the state workers are done, when the cancel hook says so.
+    void poll_cancel();
     void after_step();
     void check_health(const Observables& o) const;
     std::vector<BranchState> branch() const;
@@ -189,6 +192,7 @@ private:
     const RunConfig& config_;
     ResolvedRun resolved_;
     const std::function<void(const RunProgress&)>& report_;
+    const std::function<bool()>& cancelled_;
     fs::path dir_;
     int workers_ = 1;
     double min_radius_ = 0.0;
@@ -300,6 +304,7 @@ RelaxationResult Driver::jump_to(double phi) {
     check_health(o);
     append_timeseries(o);
     if (report_) report_progress(-1.0);  // relaxation lengths are not known in advance
+    poll_cancel();
     return r;
 }
 
@@ -336,6 +341,7 @@ void Driver::after_step() {
         if (series) append_timeseries(o);
     }
     if (step % config_.output.checkpoint_every == 0) write_checkpoint();
+    if (step % 500 == 0) poll_cancel();
     if (report_ && step % 500 == 0) {
         const double since =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - last_report_).count();
@@ -355,6 +361,13 @@ void Driver::after_step() {
             report_progress(remaining_time / resolved_.time_step / steps_per_second);
         }
     }
+}
+
+void Driver::poll_cancel() {
+    if (!cancelled_ || !cancelled_()) return;
+    for (auto& job : pending_) job.wait();
+    throw RunCancelled(fmt::format("run in {} cancelled at step {}; running it again resumes it",
+                                   dir_.string(), sim_->step_count()));
 }
 
 void Driver::check_health(const Observables& o) const {
@@ -620,8 +633,9 @@ RunOutcome Driver::execute() {
 }  // namespace
 
 RunOutcome execute_run(const RunConfig& config,
-                       const std::function<void(const RunProgress&)>& report) {
-    Driver driver(config, resolve_run(config), report);
+                       const std::function<void(const RunProgress&)>& report,
+                       const std::function<bool()>& cancelled) {
+    Driver driver(config, resolve_run(config), report, cancelled);
     return driver.execute();
 }
 

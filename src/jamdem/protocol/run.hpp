@@ -11,6 +11,7 @@
 /// directory resumes from the last one and gives bit-identical results.
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -53,8 +54,19 @@ struct RunOutcome {
     double wall_seconds = 0.0;
 };
 
+/// Thrown by execute_run() when its `cancelled` hook returns true.
+struct RunCancelled : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
 /// Runs (or resumes, or reports as complete) the run of `config` in config.output.directory.
+/// `cancelled`, if given, is polled every 500 steps and after each quasistatic jump; when it
+/// returns true the run waits for its state workers and throws RunCancelled, leaving its last
+/// checkpoint: running again resumes from there, with results identical to an uninterrupted
+/// run (a checkpoint written at the moment of cancellation would not give them: its neighbor
+/// rebuild changes the trajectory).
 RunOutcome execute_run(const RunConfig& config,
-                       const std::function<void(const RunProgress&)>& report = {});
+                       const std::function<void(const RunProgress&)>& report = {},
+                       const std::function<bool()>& cancelled = {});
 
 }  // namespace jamdem

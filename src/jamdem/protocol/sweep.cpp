@@ -63,9 +63,9 @@ std::vector<SweepPoint> sweep_points(const SweepConfig& sweep) {
     return points;
 }
 
-PointResult run_point(const SweepPoint& point) {
+PointResult run_point(const SweepPoint& point, const std::function<bool()>& cancelled) {
     const ResolvedRun resolved = resolve_run(point.config);
-    const RunOutcome outcome = execute_run(point.config);
+    const RunOutcome outcome = execute_run(point.config, {}, cancelled);
     PointResult r;
     r.point = point;
     r.large = resolved.large;
@@ -122,8 +122,14 @@ std::string number(double v) { return std::isnan(v) ? "nan" : fmt::format("{:.10
 }  // namespace
 
 std::vector<PointResult> run_sweep(const SweepConfig& sweep, int jobs,
-                                   const std::function<void(const SweepProgress&)>& report) {
+                                   const std::function<void(const SweepProgress&)>& report,
+                                   const std::function<bool()>& cancelled) {
     const std::vector<SweepPoint> points = sweep_points(sweep);
+    std::atomic<bool> stop{false};  // set once `cancelled` said so: no point starts after that
+    const std::function<bool()> poll = [&] {
+        if (!stop && cancelled && cancelled()) stop = true;
+        return stop.load();
+    };
     std::error_code ec;
     fs::create_directories(fs::path(sweep.directory) / "points", ec);
     if (ec) {
@@ -142,13 +148,15 @@ std::vector<PointResult> run_sweep(const SweepConfig& sweep, int jobs,
     const auto start = std::chrono::steady_clock::now();
 
     auto worker = [&] {
-        for (std::size_t k = next++; k < order.size(); k = next++) {
+        for (std::size_t k = next++; k < order.size() && !poll(); k = next++) {
             const std::size_t i = order[k];
             const auto t0 = std::chrono::steady_clock::now();
             PointResult r;
             std::string error;
             try {
-                r = run_point(points[i]);
+                r = run_point(points[i], poll);
+            } catch (const RunCancelled&) {
+                continue;
             } catch (const std::exception& e) {
                 error = e.what();
             }
@@ -186,7 +194,7 @@ std::vector<PointResult> run_sweep(const SweepConfig& sweep, int jobs,
     for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
     // Points that share a run with one computed above read it back (it reports completion).
-    for (std::size_t i = 0; i < points.size(); ++i) {
+    for (std::size_t i = 0; i < points.size() && !stop; ++i) {
         if (finished[i] || !errors[i].empty()) continue;
         try {
             results[i] = run_point(points[i]);
@@ -200,6 +208,10 @@ std::vector<PointResult> run_sweep(const SweepConfig& sweep, int jobs,
         if (finished[i]) all.push_back(results[i]);
     }
     write_sweep_tables(sweep, all);
+    if (stop) {
+        throw RunCancelled(fmt::format("sweep in {} cancelled; running it again resumes it",
+                                       sweep.directory));
+    }
 
     std::string failed;
     for (std::size_t i = 0; i < points.size(); ++i) {

@@ -49,8 +49,8 @@ std::vector<SweepPoint> sweep_points(const SweepConfig& sweep);
 /// ones fill the gaps.
 std::vector<std::size_t> longest_first(const std::vector<SweepPoint>& points);
 
-/// Runs (or resumes, or reads back if finished) one point.
-PointResult run_point(const SweepPoint& point);
+/// Runs (or resumes, or reads back if finished) one point; `cancelled` as in execute_run().
+PointResult run_point(const SweepPoint& point, const std::function<bool()>& cancelled = {});
 
 struct SweepProgress {
     std::size_t done = 0;
@@ -60,8 +60,11 @@ struct SweepProgress {
 
 /// Runs every point not yet finished with `jobs` points at a time; returns all results in
 /// table order. report is called after every finished point (from one thread at a time).
+/// `cancelled` (called from the point threads) stops every running point as execute_run()
+/// does, starts no other, and throws RunCancelled once the tables hold the finished points.
 std::vector<PointResult> run_sweep(const SweepConfig& sweep, int jobs,
-                                   const std::function<void(const SweepProgress&)>& report = {});
+                                   const std::function<void(const SweepProgress&)>& report = {},
+                                   const std::function<bool()>& cancelled = {});
 
 /// Writes points.csv, summary.csv and furnas.csv into the sweep directory.
 void write_sweep_tables(const SweepConfig& sweep, const std::vector<PointResult>& results);
