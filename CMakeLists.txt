@@ -6,6 +6,7 @@ option(JAMDEM_BUILD_BENCH "Build the Google Benchmark executable" ${PROJECT_IS_T
 option(JAMDEM_NATIVE "Optimise for the build machine (-march=native)" OFF)
 option(JAMDEM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(JAMDEM_SANITIZE_THREAD "Build with the thread sanitizer (data races between threads)" OFF)
+option(JAMDEM_BUILD_PYTHON "Build the Python module (needs pybind11 and Python's headers)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -23,9 +24,11 @@ find_package(Threads REQUIRED)
 # MPI is optional: with it, `mpirun -np K jamdem sweep ...` spreads the points over ranks.
 find_package(MPI COMPONENTS CXX)
 
-# Warnings and reproducibility flags for every jamdem target. -ffp-contract=off keeps results
-# bit-identical whether or not the compiler would fuse multiply-adds; -fno-math-errno lets sqrt
-# inline (jamdem never reads errno), with identical results.
+# Warnings and reproducibility flags for every jamdem target, each of which links it PRIVATE (a
+# consumer of the installed library gets none of them). -ffp-contract=off keeps results
+# bit-identical whether or not the compiler would fuse multiply-adds (the library also passes
+# it on to consumers: src/CMakeLists.txt); -fno-math-errno lets sqrt inline (jamdem never reads
+# errno), with identical results.
 add_library(jamdem_flags INTERFACE)
 target_compile_options(jamdem_flags INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -ffp-contract=off -fno-math-errno)
@@ -41,8 +44,14 @@ if(JAMDEM_SANITIZE_THREAD)
   target_link_options(jamdem_flags INTERFACE -fsanitize=thread)
 endif()
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 add_subdirectory(apps/jamdem)
+# A sanitized extension module cannot be loaded by a plain interpreter.
+if(JAMDEM_BUILD_PYTHON AND NOT (JAMDEM_SANITIZE OR JAMDEM_SANITIZE_THREAD))
+  add_subdirectory(python)
+endif()
+include(cmake/package.cmake)
 
 if(JAMDEM_BUILD_TESTS)
   enable_testing()

@@ -22,7 +22,7 @@ add_executable(jamdem_tests
 target_include_directories(jamdem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(jamdem_tests PRIVATE
   JAMDEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_link_libraries(jamdem_tests PRIVATE jamdem::core GTest::gtest_main)
+target_link_libraries(jamdem_tests PRIVATE jamdem::jamdem jamdem_flags GTest::gtest_main)
 gtest_discover_tests(jamdem_tests DISCOVERY_TIMEOUT 60)
 
 # The CLI as a user meets it: exit codes and one-line errors.
@@ -54,11 +54,12 @@ endif()
 # The plotting script (python/plot_sweep.py) on synthetic sweeps, with Debian's matplotlib.
 add_test(NAME python.plot_sweep
   COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(python.plot_sweep PROPERTIES LABELS python)
 
 # jamdem and Debian's LAMMPS on the same state to round-off (scripts/setup.sh installs lammps).
 add_executable(twin_steps lammps/twin_steps.cpp)
 target_include_directories(twin_steps PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(twin_steps PRIVATE jamdem::core fmt::fmt)
+target_link_libraries(twin_steps PRIVATE jamdem::jamdem jamdem_flags fmt::fmt)
 find_program(LAMMPS_EXECUTABLE lmp)
 if(LAMMPS_EXECUTABLE)
   add_test(NAME lammps.twin_steps
@@ -78,5 +79,25 @@ if(LAMMPS_EXECUTABLE)
               $<TARGET_FILE:jamdem> ${CMAKE_BINARY_DIR}/validation/${name} ${args}
               --lmp ${LAMMPS_EXECUTABLE})
     set_tests_properties(validation.lammps_branch_${name} PROPERTIES LABELS slow TIMEOUT 1800)
+  endforeach()
+endif()
+
+# cmake --install into a temporary prefix; a consumer built with find_package and pkg-config.
+# Not with sanitizers: their flags stay private, so a plain consumer cannot link such a build.
+if(NOT (JAMDEM_SANITIZE OR JAMDEM_SANITIZE_THREAD))
+  add_test(NAME install.consumer
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+            ${CMAKE_CURRENT_SOURCE_DIR}/install/consumer)
+  set_tests_properties(install.consumer PROPERTIES TIMEOUT 900)
+endif()
+
+# The Python package (pytest; label python), on the build tree's package and CLI.
+if(TARGET _jamdem)
+  foreach(suite analysis files run snapshots examples)
+    add_test(NAME python.${suite}
+      COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+              ${CMAKE_CURRENT_SOURCE_DIR}/package/test_${suite}.py)
+    set_tests_properties(python.${suite} PROPERTIES LABELS python TIMEOUT 900
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;JAMDEM_CLI=$<TARGET_FILE:jamdem>")
   endforeach()
 endif()
