@@ -19,8 +19,8 @@ cmake --build "$here/build/bench" --target jamdem_bench >/dev/null
 for c in a b c; do zcat "$peer/data/lammps_$c.data.gz" > "$work/data.$c"; done
 
 export OMP_NUM_THREADS=1
-# Both engines on the same core: this VM's two vCPUs differ in speed by up to 1.5x for minutes
-# at a time, and a process the scheduler happens to place on the slower one would lose alone.
+# Both engines on the same core: a VM's vCPUs can differ in speed for minutes at a time, and a
+# process the scheduler happens to place on the slower one would lose alone.
 pin=()
 command -v taskset >/dev/null && pin=(taskset -c 0)
 # Case by case, LAMMPS then jamdem, so that the two runs of a ratio are seconds apart.

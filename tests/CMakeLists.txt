@@ -67,7 +67,7 @@ else()
   message(WARNING "lmp (Debian package lammps) not found: the LAMMPS twin test is not registered; scripts/setup.sh installs it")
 endif()
 
-# Same start, two engines, a whole branch (minutes; label slow: ctest --preset release -L slow).
+# Same start, two engines, a whole branch (minutes; label slow: ctest --preset slow).
 if(LAMMPS_EXECUTABLE)
   foreach(case "mono;--size-ratio;1;--x-small;0" "bidisperse;--size-ratio;0.5;--x-small;0.5")
     list(GET case 0 name)
@@ -79,3 +79,8 @@ if(LAMMPS_EXECUTABLE)
     set_tests_properties(validation.lammps_branch_${name} PROPERTIES LABELS slow TIMEOUT 1800)
   endforeach()
 endif()
+
+# Every shell command in README.md and docs/ runs (shrunk) or is on the test's exemption list.
+add_test(NAME cli.doc_commands
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/doc_commands_test.py
+          $<TARGET_FILE:jamdem> ${PROJECT_SOURCE_DIR})

@@ -1,8 +1,8 @@
 #pragma once
 /// Subnormal doubles (below 2.2e-308) cost about a hundred cycles per operation on x86. They
-/// appear where the background drag lets a rattler's velocity decay for thousands of steps, and
-/// made the bidisperse peer case (a) 20 % slower. Flushing them to zero moves no particle: such
-/// a velocity times dt lies far below the last bit of any position.
+/// appear where the background drag lets a rattler's velocity decay for thousands of steps,
+/// which makes packings with many rattlers (peer case (a)) markedly slower. Flushing them to
+/// zero moves no particle: such a velocity times dt lies far below the last bit of any position.
 /// ScopedFlushDenormals sets flush-to-zero and denormals-are-zero for the calling thread and
 /// restores the caller's mode on exit, so the library never changes a caller's arithmetic.
 /// Elsewhere than on x86 it does nothing (subnormals stay: slower, same physics).

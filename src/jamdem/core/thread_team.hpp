@@ -1,10 +1,11 @@
 #pragma once
 /// ThreadTeam: a fixed team of threads that runs one body on all of them at once, the caller
 /// as thread 0, with a barrier for the body to use. It replaces an OpenMP parallel region for
-/// the MD step: on the 2-core VM an OpenMP region with one barrier costs 4.4–4.9 µs at two
-/// threads, this team's start, barrier and end 1.1–1.4 µs (docs/performance.md), against a
-/// step of ~50–100 µs at N = 6000. Waits spin for a few microseconds, then yield the core, then
-/// sleep, so that a team on cores already filled by other work (sweep --jobs) gives them up.
+/// the MD step, whose start and barrier cost a sizeable share of a step at N of a few thousand:
+/// the workers live as long as the team, a run starts and ends by one counter each, and the
+/// barrier is a counter and a generation in one cache line. Waits spin for a few microseconds,
+/// then yield the core, then sleep, so that a team on cores already filled by other work
+/// (sweep --jobs) gives them up.
 /// A team of one starts no thread and runs the body on the caller.
 #include <memory>
 #include <thread>

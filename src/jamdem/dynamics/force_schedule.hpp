@@ -111,7 +111,8 @@ public:
 
     using Clock = std::chrono::steady_clock;
     /// Passes between two moves of the runs: long enough to average over the host's
-    /// scheduling noise (~15 ms of steps at N = 6000), short next to its speed changes.
+    /// scheduling noise, short next to the minutes over which a shared host's cores change
+    /// speed.
     static constexpr int kPassesPerBalance = 128;
 
 private:

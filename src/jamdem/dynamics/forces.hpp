@@ -110,8 +110,8 @@ public:
     }
 
     /// One thread's force pass, after the forces of its particles were zeroed: its slabs and
-    /// their ghosts in the schedule's order (dynamics/force_schedule.hpp). Inlined: called out
-    /// of line from the step's team, the one-thread step ran 15 % slower (GCC 12).
+    /// their ghosts in the schedule's order (dynamics/force_schedule.hpp). Inlined into the
+    /// step's team, so that the one-thread pair loop is compiled in place (jamdem_bench).
     [[gnu::always_inline]] void forces(const ForceSchedule& schedule,
                                        const ForceSchedule::Share& share) const {
         const ForceSchedule::ParticleRange own = schedule.particles_of(share);
@@ -130,8 +130,8 @@ public:
     /// A ghost slab's pairs into the thread's own particles: −F to j only. The pair force is
     /// written out as in particles(), term for term, so that both ends of a pair across a
     /// thread border get the same bits (the thread-count determinism tests hold the two
-    /// equal); one helper for both made the one-thread step 3–4 % slower (GCC 12). Not inlined,
-    /// so that the plain loop keeps its code.
+    /// equal); it is not shared with particles() and not inlined, so that the plain loop's code
+    /// stays what the compiler makes of it alone (jamdem_bench's one-thread cases).
     [[gnu::noinline]] void ghost_pairs(const ForceSchedule& schedule,
                                        const ForceSchedule::Share& share,
                                        const ForceSchedule::Visit& ghost) const {

@@ -115,8 +115,8 @@ private:
     void evaluate_forces(double strain_rate);
     // Keeps the pair list complete after the particles or the box moved: a refilter (and the
     // schedule's ghost pairs found again) or, if that cannot, a rebuild.
-    // Inlined: as a call inside the step's team it made the one-thread step 5 % slower
-    // (GCC 12's code for the pair loop changes with its surroundings).
+    // Inlined into the step's team, whose pair loop the compiler codes differently around an
+    // out-of-line call (jamdem_bench's peer cases show it).
     [[gnu::always_inline]] inline void refresh_neighbors();
     template <bool kViewed>
     void step_team(double strain_rate);  // step(): kViewed through the views

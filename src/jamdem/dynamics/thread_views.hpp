@@ -5,11 +5,11 @@
 /// threads' passes read (ForceSchedule::reads_of) through a buffer per pair of threads, written
 /// with non-temporal stores, and after the step's barrier it copies what the others sent into
 /// its view. The shared arrays get the own particles back (store) only when something outside
-/// the steps reads them. Why: on the 2-core VM a line written by one core and read by the other
-/// costs a transfer and, at the next write, an invalidation, one at a time behind the stores
-/// before it: at N = 6000, δ = 0.15 reading in place cost 10–16 µs a step in most minutes,
-/// through the views 4–5 µs (docs/performance.md, `exchange_cost`). The values are the same
-/// bits, so results do not change.
+/// the steps reads them. Why: a line written by one core and read by another costs a transfer
+/// and, at the next write, an invalidation, one at a time behind the stores before it; through
+/// the views each particle another thread reads crosses once per step, in a buffer of its own
+/// (`exchange_cost` in jamdem_bench compares the two). The values are the same bits, so results
+/// do not change.
 #include <array>
 #include <chrono>
 #include <cstdint>
@@ -67,10 +67,10 @@ private:
 };
 
 /// Whether a step on several threads reads the others' particles through the views or in place,
-/// in the shared arrays. Both give the same bits; which is faster depends on the case and on
-/// the host's minute (on the 2-core VM the views took 20–30 % off a two-thread step at δ = 0.15
-/// and cost 0–10 % at δ = 1, docs/performance.md), so every kPeriod steps both are timed, in
-/// alternate blocks, and the faster is kept until the next trial.
+/// in the shared arrays. Both give the same bits; which is faster depends on the case (the
+/// share of particles other threads read) and on how dear the host makes line transfers at
+/// the time, so every kPeriod steps both are timed, in alternate blocks, and the faster is kept
+/// until the next trial.
 class ExchangeChoice {
 public:
     using Clock = std::chrono::steady_clock;

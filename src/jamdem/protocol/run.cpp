@@ -142,8 +142,8 @@ public:
         : config_(config), resolved_(std::move(resolved)), report_(report),
           dir_(config.output.directory) {
         // Automatic: as many workers as leave each a team of dynamics.threads, so that the
-        // branch's team and the relaxing copies' teams do not crowd the cores (on 2 cores, 2
-        // workers with teams of 2 ran a cycle 2× slower than 1 thread).
+        // branch's team and the relaxing copies' teams do not crowd the cores (more threads
+        // than cores make every team wait for descheduled members).
         workers_ = config.output.threads > 0
                        ? config.output.threads
                        : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) /
