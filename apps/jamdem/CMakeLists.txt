@@ -1,5 +1,6 @@
 add_executable(jamdem
   analyze.cpp
+  config.cpp
   describe.cpp
   furnas.cpp
   main.cpp

@@ -10,5 +10,6 @@ void add_run(CLI::App& app);
 void add_sweep(CLI::App& app);
 void add_analyze(CLI::App& app);
 void add_furnas(CLI::App& app);
+void add_config(CLI::App& app);
 
 }  // namespace jamdem::cli

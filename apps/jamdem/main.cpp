@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     jamdem::cli::add_sweep(app);
     jamdem::cli::add_analyze(app);
     jamdem::cli::add_furnas(app);
+    jamdem::cli::add_config(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

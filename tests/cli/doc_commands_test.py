@@ -59,6 +59,8 @@ RUNS = {
         "/usr/bin/python3 python/plot_sweep.py synthetic",
     # docs/analysis.md
     "jamdem furnas": "{}",
+    # docs/config.md
+    "jamdem config --list": "{}",
 }
 
 # Documented commands this test does not run, and why.

@@ -4,26 +4,40 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <set>
-#include <sstream>
+#include <stdexcept>
 #include <toml++/toml.h>
+#include <variant>
 
 #include "jamdem/core/error.hpp"
+#include "jamdem/io/config_schema.hpp"
 #include "jamdem/io/text_file.hpp"
 
 namespace jamdem {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using namespace schema;  // Key, Value, Interval and the range helpers
 
-// Reads typed values from one TOML table, remembering which keys were used, so that unknown keys
-// can be reported afterwards.
+// The sections in file order.
+std::vector<std::string> section_names() {
+    std::vector<std::string> names;
+    for (const Key& k : schema::keys()) {
+        if (names.empty() || names.back() != k.section) names.push_back(k.section);
+    }
+    return names;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reading: typed values from one TOML table, remembering which keys were used, so that unknown
+// keys can be reported afterwards.
+
 class Section {
 public:
-    Section(const toml::table& root, std::string name, std::string origin)
-        : name_(std::move(name)), origin_(std::move(origin)) {
+    // `doc` is where the section's keys are documented (named when a key is unknown).
+    Section(const toml::table& root, std::string name, std::string origin,
+            std::string doc = "docs/config.md")
+        : name_(std::move(name)), origin_(std::move(origin)), doc_(std::move(doc)) {
         if (const toml::node* node = root.get(name_)) {
             table_ = node->as_table();
             if (table_ == nullptr) fail(name_, "must be a table [" + name_ + "]");
@@ -36,86 +50,85 @@ public:
 
     std::string key(const std::string& k) const { return name_ + "." + k; }
 
-    // Closed or open numeric ranges: [lo, hi] with open_lo / open_hi making them (lo or hi).
-    void real(const std::string& k, double& value, double lo, double hi, bool open_lo = false,
-              bool open_hi = false) {
-        const toml::node* node = find(k);
-        if (node == nullptr) return;
-        if (auto v = node->value<double>()) {
-            value = *v;
-        } else {
-            fail(key(k), "must be a number");
-        }
-        const bool ok = (open_lo ? value > lo : value >= lo) && (open_hi ? value < hi : value <= hi);
-        if (!ok) {
-            fail(key(k), fmt::format("= {} is outside the allowed range {}{}, {}{}", value,
-                                     open_lo ? "(" : "[", lo, hi, open_hi ? ")" : "]"));
-        }
-    }
-
-    template <class Int>
-    void integer(const std::string& k, Int& value, std::int64_t lo, std::int64_t hi) {
-        const toml::node* node = find(k);
-        if (node == nullptr) return;
-        auto v = node->value_exact<std::int64_t>();
-        if (!v) fail(key(k), "must be an integer");
-        if (*v < lo || *v > hi) {
-            fail(key(k), fmt::format("= {} is outside the allowed range [{}, {}]", *v, lo, hi));
-        }
-        value = static_cast<Int>(*v);
-    }
-
-    void boolean(const std::string& k, bool& value) {
-        const toml::node* node = find(k);
-        if (node == nullptr) return;
-        auto v = node->value_exact<bool>();
-        if (!v) fail(key(k), "must be true or false");
-        value = *v;
-    }
-
-    std::string choice(const std::string& k, const std::string& current,
-                       const std::vector<std::string>& allowed) {
-        const toml::node* node = find(k);
-        if (node == nullptr) return current;
-        auto v = node->value_exact<std::string>();
-        std::string joined;
-        for (const auto& a : allowed) joined += (joined.empty() ? "\"" : ", \"") + a + "\"";
-        if (!v || std::find(allowed.begin(), allowed.end(), *v) == allowed.end()) {
-            fail(key(k), "must be one of " + joined);
-        }
-        return *v;
-    }
-
-    void text(const std::string& k, std::string& value) {
-        const toml::node* node = find(k);
-        if (node == nullptr) return;
-        auto v = node->value_exact<std::string>();
-        if (!v || v->empty()) fail(key(k), "must be a non-empty string");
-        value = *v;
-    }
-
-    bool has(const std::string& k) const { return table_ != nullptr && table_->contains(k); }
-
-    void reject_unknown() const {
-        if (table_ == nullptr) return;
-        for (const auto& [k, node] : *table_) {
-            if (used_.count(std::string(k.str())) == 0) {
-                fail(key(std::string(k.str())), "is not a known key (see docs/config.md)");
-            }
-        }
-    }
-
-private:
     const toml::node* find(const std::string& k) {
         used_.insert(k);
         return table_ == nullptr ? nullptr : table_->get(k);
     }
 
+    double real(const std::string& k, const toml::node& node, const Interval& range) const {
+        const auto v = node.value<double>();
+        if (!v) fail(key(k), "must be a number");
+        const bool ok = (range.open_lo ? *v > range.lo : *v >= range.lo) &&
+                        (range.open_hi ? *v < range.hi : *v <= range.hi);
+        if (!ok) {
+            fail(key(k), fmt::format("= {} is outside the allowed range {}{}, {}{}", *v,
+                                     range.open_lo ? "(" : "[", range.lo, range.hi,
+                                     range.open_hi ? ")" : "]"));
+        }
+        return *v;
+    }
+
+    std::int64_t integer(const std::string& k, const toml::node& node, std::int64_t lo,
+                         std::int64_t hi) const {
+        const auto v = node.value_exact<std::int64_t>();
+        if (!v) fail(key(k), "must be an integer");
+        if (*v < lo || *v > hi) {
+            fail(key(k), fmt::format("= {} is outside the allowed range [{}, {}]", *v, lo, hi));
+        }
+        return *v;
+    }
+
+    bool boolean(const std::string& k, const toml::node& node) const {
+        const auto v = node.value_exact<bool>();
+        if (!v) fail(key(k), "must be true or false");
+        return *v;
+    }
+
+    std::string choice(const std::string& k, const toml::node& node,
+                       const std::vector<std::string>& allowed) const {
+        const auto v = node.value_exact<std::string>();
+        if (!v || std::find(allowed.begin(), allowed.end(), *v) == allowed.end()) {
+            std::string joined;
+            for (const auto& a : allowed) joined += (joined.empty() ? "\"" : ", \"") + a + "\"";
+            fail(key(k), "must be one of " + joined);
+        }
+        return *v;
+    }
+
+    std::string text(const std::string& k, const toml::node& node) const {
+        const auto v = node.value_exact<std::string>();
+        if (!v || v->empty()) fail(key(k), "must be a non-empty string");
+        return *v;
+    }
+
+    void reject_unknown() const {
+        if (table_ == nullptr) return;
+        for (const auto& [k, node] : *table_) {
+            if (used_.count(std::string(k.str())) == 0) {
+                fail(key(std::string(k.str())), "is not a known key (see " + doc_ + ")");
+            }
+        }
+    }
+
+private:
     std::string name_;
     std::string origin_;
+    std::string doc_;
     const toml::table* table_ = nullptr;
     std::set<std::string> used_;
 };
+
+Value read_value(const Section& section, const Key& k, const toml::node& node) {
+    switch (k.type) {
+        case KeyType::real:
+        case KeyType::optional_real: return section.real(k.name, node, k.real_range);
+        case KeyType::integer: return section.integer(k.name, node, k.int_lo, k.int_hi);
+        case KeyType::boolean: return section.boolean(k.name, node);
+        case KeyType::choice: return section.choice(k.name, node, k.choices);
+        case KeyType::text: return section.text(k.name, node);
+    }
+    throw std::logic_error("unknown key type");
+}
 
 void apply_override(toml::table& root, const std::string& assignment) {
     const auto eq = assignment.find('=');
@@ -139,25 +152,6 @@ void apply_override(toml::table& root, const std::string& assignment) {
     target->insert_or_assign(key, *parsed.get("v"));
 }
 
-std::string quoted(const std::string& text) {
-    std::string out = "\"";
-    for (char ch : text) {
-        if (ch == '"' || ch == '\\') out += '\\';
-        out += ch;
-    }
-    return out + "\"";
-}
-
-const char* law_name(LawKind law) { return law == LawKind::linear ? "linear" : "hertz"; }
-const char* ramp_name(Ramp ramp) { return ramp == Ramp::constant ? "constant" : "cosine"; }
-const char* kind_name(ProtocolKind kind) {
-    return kind == ProtocolKind::dynamic ? "dynamic" : "quasistatic";
-}
-const char* method_name(RelaxationMethod method) {
-    return method == RelaxationMethod::damped ? "damped" : "fire";
-}
-
-
 toml::table parse_toml(const std::string& text, const std::string& origin,
                        const std::vector<std::string>& overrides) {
     toml::table root;
@@ -170,108 +164,44 @@ toml::table parse_toml(const std::string& text, const std::string& origin,
     return root;
 }
 
-RunConfig config_from_table(const toml::table& root, const std::string& origin) {
-    for (const auto& [k, node] : root) {
-        static const std::set<std::string> known = {"system", "material", "dynamics", "protocol",
-                                                    "relaxation", "health", "output"};
-        if (known.count(std::string(k.str())) == 0) {
-            throw InputError(fmt::format("{}: [{}] is not a known section (allowed: system, "
-                                         "material, dynamics, protocol, relaxation, health, "
-                                         "output)", origin, k.str()));
-        }
-    }
-
-    RunConfig c;
-    constexpr std::int64_t kMaxCount = 100000000;
-    constexpr std::int64_t kMaxSteps = std::numeric_limits<std::int64_t>::max();
-
-    Section sys(root, "system", origin);
-    sys.integer("particles", c.system.particles, 2, kMaxCount);
-    sys.integer("large_particles", c.system.large_particles, 0, kMaxCount);
-    sys.real("size_ratio", c.system.size_ratio, 0.0, 1.0, /*open_lo=*/true);
-    sys.real("x_small", c.system.x_small, 0.0, 1.0);
-    sys.integer("seed", c.system.seed, 0, kMaxSteps);
-    sys.reject_unknown();
+// Checks that involve more than one key.
+void check_across_keys(const RunConfig& c, const std::string& origin) {
+    auto fail = [&](const std::string& key, const std::string& what) {
+        throw InputError(fmt::format("{}: {} {}", origin, key, what));
+    };
     if (c.system.large_particles > 0 && c.system.x_small >= 1.0) {
-        sys.fail("system.large_particles", "cannot be fixed when system.x_small = 1 (no large particles)");
+        fail("system.large_particles", "cannot be fixed when system.x_small = 1 (no large particles)");
     }
-
-    Section mat(root, "material", origin);
-    mat.real("large_radius", c.material.large_radius, 0.0, kInf, true, true);
-    mat.real("density", c.material.density, 0.0, kInf, true, true);
-    c.material.law = mat.choice("law", law_name(c.material.law), {"linear", "hertz"}) == "linear"
-                         ? LawKind::linear
-                         : LawKind::hertz;
-    mat.boolean("clip_tensile", c.material.clip_tensile);
-    mat.real("stiffness", c.material.stiffness, 0.0, kInf, true, true);
-    mat.real("damping", c.material.damping, 0.0, kInf, false, true);
-    if (mat.has("restitution")) {
-        double e = 1.0;
-        mat.real("restitution", e, 0.0, 1.0, true);
-        c.material.restitution = e;
-    }
-    mat.real("drag", c.material.drag, 0.0, kInf, false, true);
-    mat.real("hertz_reference_overlap", c.material.hertz_reference_overlap, 0.0, kInf, true, true);
-    mat.reject_unknown();
-
-    Section dyn(root, "dynamics", origin);
-    dyn.real("time_step", c.dynamics.time_step, 0.0, kInf, false, true);
-    dyn.real("skin", c.dynamics.skin, 0.0, kInf, false, true);
-    dyn.integer("threads", c.dynamics.threads, 0, 1024);
-    dyn.reject_unknown();
-
-    Section pro(root, "protocol", origin);
-    c.protocol.kind = pro.choice("kind", kind_name(c.protocol.kind), {"dynamic", "quasistatic"}) ==
-                              "dynamic"
-                          ? ProtocolKind::dynamic
-                          : ProtocolKind::quasistatic;
-    pro.real("initial_phi", c.protocol.initial_phi, 0.0, 0.5, true, true);
-    pro.real("initial_speed", c.protocol.initial_speed, 0.0, kInf, false, true);
-    pro.real("phi_max", c.protocol.phi_max, 0.0, 1.0, true, true);
-    pro.real("compression_rate", c.protocol.compression_rate, 0.0, 1.0, true);
-    c.protocol.ramp = pro.choice("ramp", ramp_name(c.protocol.ramp), {"constant", "cosine"}) ==
-                              "constant"
-                          ? Ramp::constant
-                          : Ramp::cosine;
-    pro.real("decompression_rate", c.protocol.decompression_rate, 0.0, 1.0, true);
-    pro.real("phi_end", c.protocol.phi_end, 0.0, 1.0, true, true);
-    pro.real("delta_phi", c.protocol.delta_phi, 0.0, 0.1, true);
-    pro.real("compression_delta_phi", c.protocol.compression_delta_phi, 0.0, 0.1, false);
-    pro.reject_unknown();
     if (!(c.protocol.phi_max > c.protocol.initial_phi)) {
-        pro.fail("protocol.phi_max", fmt::format("= {} must exceed protocol.initial_phi = {}",
-                                                 c.protocol.phi_max, c.protocol.initial_phi));
+        fail("protocol.phi_max", fmt::format("= {} must exceed protocol.initial_phi = {}",
+                                             c.protocol.phi_max, c.protocol.initial_phi));
     }
     if (!(c.protocol.phi_end < c.protocol.phi_max)) {
-        pro.fail("protocol.phi_end", fmt::format("= {} must be below protocol.phi_max = {}",
-                                                 c.protocol.phi_end, c.protocol.phi_max));
+        fail("protocol.phi_end", fmt::format("= {} must be below protocol.phi_max = {}",
+                                             c.protocol.phi_end, c.protocol.phi_max));
     }
+}
 
-    Section rel(root, "relaxation", origin);
-    c.relaxation.method = rel.choice("method", method_name(c.relaxation.method),
-                                     {"damped", "fire"}) == "damped"
-                              ? RelaxationMethod::damped
-                              : RelaxationMethod::fire;
-    rel.real("kinetic_ratio", c.relaxation.kinetic_ratio, 0.0, 1.0, true);
-    rel.real("force_ratio", c.relaxation.force_ratio, 0.0, 1.0, true);
-    rel.real("kinetic_floor", c.relaxation.kinetic_floor, 0.0, 1.0, true);
-    rel.real("potential_floor", c.relaxation.potential_floor, 0.0, 1.0, true);
-    rel.integer("max_steps", c.relaxation.max_steps, 1, kMaxSteps);
-    rel.integer("check_every", c.relaxation.check_every, 1, 1000000);
-    rel.reject_unknown();
-
-    Section hea(root, "health", origin);
-    hea.real("max_relative_overlap", c.health.max_relative_overlap, 0.0, 1.0, true);
-    hea.integer("check_every", c.health.check_every, 1, 100000000);
-    hea.reject_unknown();
-
-    Section out(root, "output", origin);
-    out.text("directory", c.output.directory);
-    out.integer("timeseries_every", c.output.timeseries_every, 1, kMaxSteps);
-    out.integer("checkpoint_every", c.output.checkpoint_every, 1, kMaxSteps);
-    out.integer("snapshot_every", c.output.snapshot_every, 0, kMaxCount);
-    out.integer("threads", c.output.threads, 0, 1024);
-    out.reject_unknown();
+RunConfig config_from_table(const toml::table& root, const std::string& origin) {
+    const std::vector<std::string> sections = section_names();
+    for (const auto& [k, node] : root) {
+        if (std::find(sections.begin(), sections.end(), std::string(k.str())) == sections.end()) {
+            throw InputError(fmt::format("{}: [{}] is not a known section (allowed: {})", origin,
+                                         k.str(), fmt::join(sections, ", ")));
+        }
+    }
+    RunConfig c;
+    for (const std::string& name : sections) {
+        Section section(root, name, origin);
+        for (const Key& k : schema::keys()) {
+            if (k.section != name) continue;
+            if (const toml::node* node = section.find(k.name)) {
+                k.set(c, read_value(section, k, *node));
+            }
+        }
+        section.reject_unknown();
+    }
+    check_across_keys(c, origin);
     return c;
 }
 
@@ -304,6 +234,73 @@ std::vector<double> number_list(const toml::node* node, const std::string& key,
     return values;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Writing.
+
+std::string quoted(const std::string& text) {
+    std::string out = "\"";
+    for (char ch : text) {
+        if (ch == '"' || ch == '\\') out += '\\';
+        out += ch;
+    }
+    return out + "\"";
+}
+
+// A value as TOML; doubles at full precision (17 significant digits round-trip).
+std::string toml_value(const Value& v) {
+    struct {
+        std::string operator()(std::monostate) const { return ""; }
+        std::string operator()(double x) const { return fmt::format("{:.17g}", x); }
+        std::string operator()(std::int64_t x) const { return fmt::format("{}", x); }
+        std::string operator()(bool x) const { return x ? "true" : "false"; }
+        std::string operator()(const std::string& x) const { return quoted(x); }
+    } visit;
+    return std::visit(visit, v);
+}
+
+// A number as the documentation shows it: 1e8 rather than 100000000, 1e-5 rather than 1e-05.
+std::string doc_number(double x) {
+    if (x >= 1e5 && x == std::pow(10.0, std::round(std::log10(x)))) {
+        return fmt::format("1e{}", static_cast<int>(std::round(std::log10(x))));
+    }
+    std::string text = fmt::format("{}", x);
+    const auto e = text.find('e');
+    if (e == std::string::npos) return text;
+    const std::string sign = text[e + 1] == '-' ? "-" : "";
+    const auto digits = text.find_first_not_of("+-0", e + 1);
+    return text.substr(0, e + 1) + sign + text.substr(digits);
+}
+
+std::string doc_range(const Key& k) {
+    if (!k.range_doc.empty()) return k.range_doc;
+    switch (k.type) {
+        case KeyType::real:
+        case KeyType::optional_real: {
+            const Interval& r = k.real_range;
+            if (r.hi == kInf) return fmt::format("{} {}", r.open_lo ? ">" : "≥", doc_number(r.lo));
+            return fmt::format("{}{}, {}{}", r.open_lo ? "(" : "[", doc_number(r.lo),
+                               doc_number(r.hi), r.open_hi ? ")" : "]");
+        }
+        case KeyType::integer:
+            if (k.int_hi == kMaxSteps) return fmt::format("≥ {}", k.int_lo);
+            return fmt::format("[{}, {}]", k.int_lo, doc_number(static_cast<double>(k.int_hi)));
+        case KeyType::choice: {
+            std::string joined;
+            for (const auto& name : k.choices) joined += (joined.empty() ? "" : ", ") + quoted(name);
+            return joined;
+        }
+        case KeyType::boolean: return "true, false";
+        case KeyType::text: return "non-empty";
+    }
+    return "";
+}
+
+std::string doc_default(const Value& v) {
+    if (std::holds_alternative<std::monostate>(v)) return "unset";
+    if (const double* x = std::get_if<double>(&v)) return doc_number(*x);
+    return toml_value(v);
+}
+
 }  // namespace
 
 RunConfig parse_config(const std::string& text, const std::string& origin,
@@ -314,59 +311,46 @@ RunConfig parse_config(const std::string& text, const std::string& origin,
 SweepConfig read_sweep_config(const std::string& path, const std::vector<std::string>& overrides) {
     const std::string origin = path.empty() ? "command line" : path;
     toml::table root = parse_toml(path.empty() ? "" : read_maybe_gzipped(path), origin, overrides);
-    SweepConfig sweep;
-    const toml::table* table = root["sweep"].as_table();
-    if (table == nullptr) throw InputError(origin + ": a sweep file needs a [sweep] section");
-    static const std::set<std::string> known = {"size_ratios", "x_small", "seeds", "directory",
-                                                "furnas_phi_rcp"};
-    for (const auto& [k, node] : *table) {
-        if (known.count(std::string(k.str())) == 0) {
-            throw InputError(fmt::format("{}: sweep.{} is not a known key (size_ratios, x_small, "
-                                         "seeds, directory, furnas_phi_rcp)", origin, k.str()));
-        }
+    if (root["sweep"].as_table() == nullptr) {
+        throw InputError(origin + ": a sweep file needs a [sweep] section");
     }
-    sweep.size_ratios = number_list(table->get("size_ratios"), "sweep.size_ratios", origin);
+    SweepConfig sweep;
+    Section section(root, "sweep", origin, "docs/sweep.md");
+    sweep.size_ratios = number_list(section.find("size_ratios"), "sweep.size_ratios", origin);
     for (double d : sweep.size_ratios) {
         if (!(d > 0.0 && d <= 1.0)) {
-            throw InputError(fmt::format("{}: sweep.size_ratios: {} is outside the allowed range "
-                                         "(0, 1]", origin, d));
+            section.fail("sweep.size_ratios:", fmt::format("{} is outside the allowed range "
+                                                          "(0, 1]", d));
         }
     }
-    sweep.x_small = number_list(table->get("x_small"), "sweep.x_small", origin);
+    sweep.x_small = number_list(section.find("x_small"), "sweep.x_small", origin);
     for (double& x : sweep.x_small) {
         if (x > 1.0 && x < 1.0 + 1e-9) x = 1.0;  // a range's last step rounding past 1
         if (!(x >= 0.0 && x <= 1.0)) {
-            throw InputError(fmt::format("{}: sweep.x_small: {} is outside the allowed range "
-                                         "[0, 1]", origin, x));
+            section.fail("sweep.x_small:", fmt::format("{} is outside the allowed range [0, 1]", x));
         }
     }
-    if (const toml::node* seeds = table->get("seeds")) {
-        if (auto count = seeds->value_exact<std::int64_t>()) {
-            if (*count < 1 || *count > 100000) {
-                throw InputError(fmt::format("{}: sweep.seeds = {} is outside the allowed range "
-                                             "[1, 100000]", origin, *count));
-            }
-            for (std::int64_t s = 1; s <= *count; ++s) sweep.seeds.push_back(static_cast<std::uint64_t>(s));
+    if (const toml::node* seeds = section.find("seeds")) {
+        if (seeds->is_integer()) {
+            const std::int64_t count = section.integer("seeds", *seeds, 1, 100000);
+            for (std::int64_t s = 1; s <= count; ++s) sweep.seeds.push_back(static_cast<std::uint64_t>(s));
         } else if (const toml::array* a = seeds->as_array()) {
             for (const auto& element : *a) {
                 auto v = element.value_exact<std::int64_t>();
-                if (!v || *v < 0) throw InputError(origin + ": sweep.seeds must be a count or a list of integers ≥ 0");
+                if (!v || *v < 0) section.fail("sweep.seeds", "must be a count or a list of integers ≥ 0");
                 sweep.seeds.push_back(static_cast<std::uint64_t>(*v));
             }
         } else {
-            throw InputError(origin + ": sweep.seeds must be a count or a list of integers ≥ 0");
+            section.fail("sweep.seeds", "must be a count or a list of integers ≥ 0");
         }
     } else {
         sweep.seeds = {1};
     }
-    if (auto dir = (*table)["directory"].value_exact<std::string>()) sweep.directory = *dir;
-    if (const toml::node* rcp = table->get("furnas_phi_rcp")) {
-        auto v = rcp->value<double>();
-        if (!v || !(*v > 0.0 && *v < 1.0)) {
-            throw InputError(origin + ": sweep.furnas_phi_rcp is outside the allowed range (0, 1)");
-        }
-        sweep.furnas_phi_rcp = *v;
+    if (const toml::node* dir = section.find("directory")) sweep.directory = section.text("directory", *dir);
+    if (const toml::node* rcp = section.find("furnas_phi_rcp")) {
+        sweep.furnas_phi_rcp = section.real("furnas_phi_rcp", *rcp, open(0.0, 1.0));
     }
+    section.reject_unknown();
     root.erase("sweep");
     sweep.base = config_from_table(root, origin);
     return sweep;
@@ -378,59 +362,28 @@ RunConfig read_config(const std::string& path, const std::vector<std::string>& o
 }
 
 std::string to_toml(const RunConfig& c) {
-    // Hand-written rather than through toml++'s printer, to keep the order, the comments and
-    // every double at full precision (17 significant digits round-trip).
-    auto real = [](double v) { return fmt::format("{:.17g}", v); };
-    std::string s;
-    s += "# Fully resolved jamdem run configuration: every key, defaults included.\n";
-    s += "[system]\n";
-    s += fmt::format("particles = {}\n", c.system.particles);
-    s += fmt::format("large_particles = {}\n", c.system.large_particles);
-    s += fmt::format("size_ratio = {}\n", real(c.system.size_ratio));
-    s += fmt::format("x_small = {}\n", real(c.system.x_small));
-    s += fmt::format("seed = {}\n", c.system.seed);
-    s += "\n[material]\n";
-    s += fmt::format("large_radius = {}\n", real(c.material.large_radius));
-    s += fmt::format("density = {}\n", real(c.material.density));
-    s += fmt::format("law = \"{}\"\n", law_name(c.material.law));
-    s += fmt::format("clip_tensile = {}\n", c.material.clip_tensile);
-    s += fmt::format("stiffness = {}\n", real(c.material.stiffness));
-    s += fmt::format("damping = {}\n", real(c.material.damping));
-    if (c.material.restitution) s += fmt::format("restitution = {}\n", real(*c.material.restitution));
-    s += fmt::format("drag = {}\n", real(c.material.drag));
-    s += fmt::format("hertz_reference_overlap = {}\n", real(c.material.hertz_reference_overlap));
-    s += "\n[dynamics]\n";
-    s += fmt::format("time_step = {}\n", real(c.dynamics.time_step));
-    s += fmt::format("skin = {}\n", real(c.dynamics.skin));
-    s += fmt::format("threads = {}\n", c.dynamics.threads);
-    s += "\n[protocol]\n";
-    s += fmt::format("kind = \"{}\"\n", kind_name(c.protocol.kind));
-    s += fmt::format("initial_phi = {}\n", real(c.protocol.initial_phi));
-    s += fmt::format("initial_speed = {}\n", real(c.protocol.initial_speed));
-    s += fmt::format("phi_max = {}\n", real(c.protocol.phi_max));
-    s += fmt::format("compression_rate = {}\n", real(c.protocol.compression_rate));
-    s += fmt::format("ramp = \"{}\"\n", ramp_name(c.protocol.ramp));
-    s += fmt::format("decompression_rate = {}\n", real(c.protocol.decompression_rate));
-    s += fmt::format("phi_end = {}\n", real(c.protocol.phi_end));
-    s += fmt::format("delta_phi = {}\n", real(c.protocol.delta_phi));
-    s += fmt::format("compression_delta_phi = {}\n", real(c.protocol.compression_delta_phi));
-    s += "\n[relaxation]\n";
-    s += fmt::format("method = \"{}\"\n", method_name(c.relaxation.method));
-    s += fmt::format("kinetic_ratio = {}\n", real(c.relaxation.kinetic_ratio));
-    s += fmt::format("force_ratio = {}\n", real(c.relaxation.force_ratio));
-    s += fmt::format("kinetic_floor = {}\n", real(c.relaxation.kinetic_floor));
-    s += fmt::format("potential_floor = {}\n", real(c.relaxation.potential_floor));
-    s += fmt::format("max_steps = {}\n", c.relaxation.max_steps);
-    s += fmt::format("check_every = {}\n", c.relaxation.check_every);
-    s += "\n[health]\n";
-    s += fmt::format("max_relative_overlap = {}\n", real(c.health.max_relative_overlap));
-    s += fmt::format("check_every = {}\n", c.health.check_every);
-    s += "\n[output]\n";
-    s += fmt::format("directory = {}\n", quoted(c.output.directory));
-    s += fmt::format("timeseries_every = {}\n", c.output.timeseries_every);
-    s += fmt::format("checkpoint_every = {}\n", c.output.checkpoint_every);
-    s += fmt::format("snapshot_every = {}\n", c.output.snapshot_every);
-    s += fmt::format("threads = {}\n", c.output.threads);
+    std::string s = "# Fully resolved jamdem run configuration: every key, defaults included.\n";
+    std::string section;
+    for (const Key& k : schema::keys()) {
+        if (k.section != section) {
+            s += fmt::format("{}[{}]\n", section.empty() ? "" : "\n", k.section);
+            section = k.section;
+        }
+        const Value v = k.get(c);
+        if (!std::holds_alternative<std::monostate>(v)) {
+            s += fmt::format("{} = {}\n", k.name, toml_value(v));
+        }
+    }
+    return s;
+}
+
+std::string key_table_markdown() {
+    const RunConfig defaults;
+    std::string s = "| key | default | range | unit | meaning |\n| --- | --- | --- | --- | --- |\n";
+    for (const Key& k : schema::keys()) {
+        s += fmt::format("| `{}` | {} | {} | {} | {} |\n", k.full_name(), doc_default(k.get(defaults)),
+                         doc_range(k), k.unit, k.doc);
+    }
     return s;
 }
 

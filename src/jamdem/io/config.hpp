@@ -1,6 +1,8 @@
 #pragma once
-/// TOML ↔ RunConfig. Every key of the file must be known, and every value in range; errors are
-/// InputError with one line naming the file, the key (as section.key) and the allowed range.
+/// TOML ↔ RunConfig. One table of keys (section, name, member, type, range, unit, meaning, in
+/// config.cpp) drives the parser, the printer, the enum names and the documentation table.
+/// Every key of the file must be known, and every value in range; errors are InputError with
+/// one line naming the file, the key (as section.key) and the allowed range.
 /// `overrides` are "section.key=value" strings (value in TOML syntax) applied over the file,
 /// as the CLI's --set gives them.
 #include <string>
@@ -25,5 +27,9 @@ SweepConfig read_sweep_config(const std::string& path,
 
 /// The fully resolved config as TOML, every key written out; parse_config(to_toml(c)) == c.
 std::string to_toml(const RunConfig& config);
+
+/// Every key as a Markdown table (key, default, range, unit, meaning): the table of
+/// docs/config.md, printed by `jamdem config --list`.
+std::string key_table_markdown();
 
 }  // namespace jamdem

@@ -2,7 +2,8 @@
 /// RunConfig: everything one run needs, as plain aggregates that map one-to-one onto the TOML
 /// input ([system], [material], [protocol], [relaxation], [output]). Defaults are the paper's
 /// parameters (Petit et al. 2020) and the protocol choices documented in docs/protocol.md.
-/// io/config.hpp reads and writes it; validate() there checks every range.
+/// io/config.cpp reads and writes it through one table of keys (make_schema), which also holds
+/// every range: a new member needs one line there.
 #include <cstdint>
 #include <string>
 #include <vector>
