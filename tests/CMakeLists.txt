@@ -90,3 +90,8 @@ add_test(NAME cli.doc_commands
 add_test(NAME cli.config_doc_table
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/config_doc_test.sh $<TARGET_FILE:jamdem>
           ${PROJECT_SOURCE_DIR})
+
+# Each layer of src/jamdem includes only layers below it, as docs/ARCHITECTURE.md's table says.
+add_test(NAME source.include_layers
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/source/include_layers_test.py
+          ${PROJECT_SOURCE_DIR})

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "jamdem/protocol/sweep.hpp"
+#include "jamdem/config/sweep_config.hpp"
 
 namespace jamdem {
 

@@ -113,7 +113,7 @@ private:
 };
 
 // The keys of a run config, in file order. Adding a key: one line in its section (and the
-// member in protocol/run_config.hpp); then `jamdem config --list` regenerates the table of
+// member in config/run_config.hpp); then `jamdem config --list` regenerates the table of
 // docs/config.md (test cli.config_doc_table compares them).
 std::vector<Key> make_schema() {
     std::vector<Key> table;  // a builder's Key& is valid until the next key is added

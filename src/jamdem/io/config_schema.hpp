@@ -10,7 +10,7 @@
 #include <variant>
 #include <vector>
 
-#include "jamdem/protocol/run_config.hpp"
+#include "jamdem/config/run_config.hpp"
 
 namespace jamdem::schema {
 

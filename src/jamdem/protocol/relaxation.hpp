@@ -10,7 +10,7 @@
 #include <cstdint>
 
 #include "jamdem/dynamics/simulation.hpp"
-#include "jamdem/protocol/run_config.hpp"
+#include "jamdem/config/run_config.hpp"
 
 namespace jamdem {
 

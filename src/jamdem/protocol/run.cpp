@@ -20,6 +20,7 @@
 #include "jamdem/io/lammps_data.hpp"
 #include "jamdem/io/snapshot_writer.hpp"
 #include "jamdem/io/text_file.hpp"
+#include "jamdem/protocol/bidisperse.hpp"
 #include "jamdem/protocol/relaxation.hpp"
 #include "jamdem/version.hpp"
 

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "jamdem/config/run_config.hpp"
 #include "jamdem/contact/regime.hpp"
-#include "jamdem/protocol/run_config.hpp"
 #include "jamdem/protocol/static_state.hpp"
 
 namespace jamdem {

@@ -11,18 +11,9 @@
 #include <vector>
 
 #include "jamdem/analysis/jamming.hpp"
-#include "jamdem/protocol/run_config.hpp"
+#include "jamdem/config/sweep_config.hpp"
 
 namespace jamdem {
-
-struct SweepConfig {
-    RunConfig base;                  // every [section] of the sweep file but [sweep]
-    std::vector<double> size_ratios;
-    std::vector<double> x_small;
-    std::vector<std::uint64_t> seeds;
-    std::string directory = "sweep";
-    double furnas_phi_rcp = 0.64;    // φ_RCP of the Furnas curve written beside the results
-};
 
 struct SweepPoint {
     double size_ratio = 1.0;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "jamdem/protocol/bidisperse.hpp"
+#include "jamdem/config/material.hpp"
 
 namespace jamdem {
 
