@@ -39,7 +39,7 @@ SHRINK_SWEEP = (SHRINK_RUN + " --set sweep.size_ratios=[0.5] --set sweep.x_small
 RUNS = {
     # README.md, examples
     "build/release/apps/jamdem/jamdem run configs/quickstart.toml -o runs/cycle":
-        "{} " + SHRINK_RUN + " --set output.snapshot_every=1",
+        "{} " + SHRINK_RUN,
     "build/release/apps/jamdem/jamdem analyze runs/cycle/snapshots/state_0000.dump": "{}",
     "build/release/apps/jamdem/jamdem sweep configs/minimisation_sweep.toml --jobs 2":
         "{} -o runs/minimisation " + SHRINK_SWEEP,
