@@ -1,6 +1,7 @@
 add_executable(jamdem
   analyze.cpp
   branch.cpp
+  config.cpp
   describe.cpp
   furnas.cpp
   main.cpp

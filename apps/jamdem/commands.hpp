@@ -11,5 +11,6 @@ void add_sweep(CLI::App& app);
 void add_analyze(CLI::App& app);
 void add_furnas(CLI::App& app);
 void add_branch(CLI::App& app);
+void add_config(CLI::App& app);
 
 }  // namespace jamdem::cli

@@ -40,7 +40,9 @@ out=$("$jamdem" run -q "$configs/quickstart.toml" -o "$work/overlap" --set syste
     || fail "overlap stop: rc $rc: $out"
 
 # Kill and resume: the same small run, once straight through, once killed after a checkpoint.
-kill_and_resume() {  # kill_and_resume NAME ARGS...
+kill_and_resume() {  # kill_and_resume [--early] NAME ARGS...: --early kills at the first
+    local early=0      # checkpoint (mid-compression for quasistatic runs), else after a state
+    [ "$1" = "--early" ] && { early=1; shift; }
     local name=$1
     shift
     local args=("$@")
@@ -56,7 +58,7 @@ kill_and_resume() {  # kill_and_resume NAME ARGS...
     "$jamdem" run "${args[@]}" -o "$killed" >/dev/null &
     local pid=$!
     for _ in $(seq 1 600); do
-        [ -f "$killed/checkpoint.bin" ] && grep -q "^[0-9]" "$killed/states.csv" 2>/dev/null && break
+        [ -f "$killed/checkpoint.bin" ] && { [ "$early" -eq 1 ] || grep -q "^[0-9]" "$killed/states.csv" 2>/dev/null; } && break
         sleep 0.05
     done
     kill -9 "$pid" 2>/dev/null
@@ -72,6 +74,7 @@ kill_and_resume() {  # kill_and_resume NAME ARGS...
             || fail "$name: $f differs after kill and resume"
     done
     for f in "$straight/snapshots/"*; do
+        [ -e "$f" ] || continue  # no snapshots (output.snapshot_every = 0)
         cmp -s "$f" "$killed/snapshots/$(basename "$f")" || fail "$name: snapshot $(basename "$f") differs"
     done
     out=$("$jamdem" run "${args[@]}" -o "$killed")
@@ -81,6 +84,11 @@ kill_and_resume dynamic -q "$configs/quickstart.toml" --set system.particles=300
     --set output.checkpoint_every=3000 --set protocol.phi_end=0.62
 kill_and_resume quasistatic -q "$configs/energy_minimisation.toml" --set system.particles=300 \
     --set output.checkpoint_every=3000 --set protocol.phi_end=0.62
+# Bidisperse, killed between two compression jumps: the jump targets follow φ, whose solid
+# volume the checkpoint keeps (summed again over re-sorted radii it differs in the last bit).
+kill_and_resume --early compression -q "$configs/energy_minimisation.toml" --set system.particles=400 \
+    --set system.size_ratio=0.5 --set system.x_small=0.2 --set output.checkpoint_every=3000 \
+    --set protocol.phi_end=0.62 --set output.snapshot_every=0
 kill_and_resume adaptive -q "$configs/energy_minimisation.toml" --set system.particles=300 \
     --set output.checkpoint_every=3000 --set protocol.phi_end=0.62 \
     --set protocol.coarse_delta_phi=0.01 --set protocol.compression_force_ratio=0.01

@@ -43,7 +43,7 @@ Simulation::Simulation(SimulationState state, ContactModel model, SimulationPara
       neighbors_(params.skin),
       team_(params.threads),
       moved_(static_cast<std::size_t>(params.threads)),
-      solid_volume_(solid_volume(particles_)),
+      solid_volume_(state.solid_volume),
       step_count_(state.step_count),
       strain_rate_(state.strain_rate) {
     rebuild_neighbors();

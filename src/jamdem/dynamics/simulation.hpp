@@ -63,6 +63,9 @@ struct SimulationState {
     PeriodicBox box;
     std::uint64_t step_count = 0;
     double strain_rate = 0.0;  // of the last step
+    // Σ (4/3) π R³, summed once in the particles' first order: summed again after they were
+    // re-sorted it could differ in the last bit, and φ with it (the quasistatic jump targets).
+    double solid_volume = 0.0;
 };
 
 class Simulation {
@@ -103,7 +106,9 @@ public:
 
     /// Wraps positions, sorts particles spatially and rebuilds the Verlet list now.
     void rebuild_neighbors();
-    SimulationState state() const { return {particles(), box_, step_count_, strain_rate_}; }
+    SimulationState state() const {
+        return {particles(), box_, step_count_, strain_rate_, solid_volume_};
+    }
     /// The particles with positions wrapped into the box, for analysis and output.
     Snapshot snapshot() const {
         Snapshot s{particles(), box_};
@@ -115,8 +120,8 @@ private:
     void evaluate_forces(double strain_rate);
     // Keeps the pair list complete after the particles or the box moved: a refilter (and the
     // schedule's ghost pairs found again) or, if that cannot, a rebuild.
-    // Inlined: as a call inside the step's team it made the one-thread step 5 % slower
-    // (GCC 12's code for the pair loop changes with its surroundings).
+    // Inlined into the step's team, whose pair loop the compiler codes differently around an
+    // out-of-line call (jamdem_bench's peer cases show it).
     [[gnu::always_inline]] inline void refresh_neighbors();
     template <bool kViewed>
     void step_team(double strain_rate);  // step(): kViewed through the views

@@ -20,6 +20,7 @@
 #include "jamdem/io/lammps_data.hpp"
 #include "jamdem/io/snapshot_writer.hpp"
 #include "jamdem/io/text_file.hpp"
+#include "jamdem/protocol/bidisperse.hpp"
 #include "jamdem/protocol/relaxation.hpp"
 #include "jamdem/version.hpp"
 
@@ -139,6 +140,7 @@ void checkpoint_fields(Io& io, State& st, Cursor_& cursor, Text& timeseries, Sta
     io.field(cursor);
     io.field(st.step_count);
     io.field(st.strain_rate);
+    io.field(st.solid_volume);
     io.field(st.box);
     io.field(st.particles.position);
     io.field(st.particles.velocity);
@@ -164,8 +166,8 @@ public:
         : config_(config), resolved_(std::move(resolved)), report_(report), cancelled_(cancelled),
           dir_(config.output.directory) {
         // Automatic: as many workers as leave each a team of dynamics.threads, so that the
-        // branch's team and the relaxing copies' teams do not crowd the cores (on 2 cores, 2
-        // workers with teams of 2 ran a cycle 2× slower than 1 thread).
+        // branch's team and the relaxing copies' teams do not crowd the cores (more threads
+        // than cores make every team wait for descheduled members).
         workers_ = config.output.threads > 0
                        ? config.output.threads
                        : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) /
