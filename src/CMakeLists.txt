@@ -13,6 +13,7 @@ add_library(jamdem_core
   jamdem/dynamics/thread_views.cpp
   jamdem/dynamics/simulation.cpp
   jamdem/io/config.cpp
+  jamdem/io/file_lock.cpp
   jamdem/io/lammps_data.cpp
   jamdem/io/lammps_dump.cpp
   jamdem/io/snapshot_writer.cpp

@@ -33,6 +33,16 @@ add_test(NAME cli.run_errors_and_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_test.sh $<TARGET_FILE:jamdem>
           ${PROJECT_SOURCE_DIR}/configs)
 
+# I/O failures: exit code 4 naming the file and the reason; a full disk; permissions.
+add_test(NAME cli.io_errors
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/io_errors_test.sh $<TARGET_FILE:jamdem>
+          ${PROJECT_SOURCE_DIR}/configs)
+
+# Two processes on one run or sweep directory: the lock.
+add_test(NAME cli.locked_directories
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lock_test.sh $<TARGET_FILE:jamdem>
+          ${PROJECT_SOURCE_DIR}/configs)
+
 # Every example in configs/ runs (shrunk by overrides to seconds).
 add_test(NAME cli.example_configs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/configs_test.sh $<TARGET_FILE:jamdem>

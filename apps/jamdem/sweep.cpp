@@ -120,12 +120,21 @@ void sweep_command(const SweepOptions& options) {
     std::fflush(stdout);
     const bool terminal = !options.quiet && isatty(fileno(stderr)) != 0;
     const auto progress = [&](const SweepProgress& p) {
-        const std::string eta =
-            p.eta_seconds < 0 ? "?" : fmt::format("{:.0f} min", std::ceil(p.eta_seconds / 60.0));
-        if (terminal) {
-            fmt::print(stderr, "\rpoints {}/{}  ETA {}   ", p.done, p.total, eta);
-        } else if (!options.quiet) {
-            fmt::print("points {}/{} done, ETA {}\n", p.done, p.total, eta);
+        if (!p.busy.empty()) {
+            if (!options.quiet) {
+                fmt::print("{}point {} skipped for now: {}\n", terminal ? "\n" : "", p.point,
+                           p.busy);
+            }
+        } else {
+            const std::string eta = p.eta_seconds < 0
+                                        ? "?"
+                                        : fmt::format("{:.0f} min", std::ceil(p.eta_seconds / 60.0));
+            if (terminal) {
+                fmt::print(stderr, "\rpoints {}/{}  ETA {}   ", p.done, p.total, eta);
+            } else if (!options.quiet) {
+                fmt::print("points {}/{} done ({} {}), ETA {}\n", p.done, p.total, p.point,
+                           p.computed ? "computed" : "read back", eta);
+            }
         }
         std::fflush(stderr);
         std::fflush(stdout);

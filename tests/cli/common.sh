@@ -3,8 +3,8 @@
 set -u
 jamdem=$1
 configs=${2:-}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+work=$(mktemp -d)  # kept for inspection when KEEP_WORK is set
+trap '[ -n "${KEEP_WORK:-}" ] || rm -rf "$work"' EXIT
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 finish() {

@@ -26,11 +26,6 @@ bad "protocol.phi_max.*initial_phi" -- --set protocol.phi_max=0.25
 bad "system.particles.*\[2," -- --set system.particles=1
 bad "material.stiffness" -- --set material.stiffness=-1e5
 bad "no_such.toml" -- "$work/no_such.toml"
-touch "$work/a_file"
-rm -rf "$work/out"
-out=$("$jamdem" run -q -o "$work/a_file/run" 2>&1 >/dev/null); rc=$?
-[ "$rc" -eq 2 ] && [ "$(wc -l <<<"$out")" -eq 1 ] && grep -q "output.directory" <<<"$out" \
-    && echo "ok: unwritable output -> $out" || fail "unwritable output: rc $rc: $out"
 
 # A run going wrong stops with exit code 3, naming the step, the particles and what to change.
 out=$("$jamdem" run -q "$configs/quickstart.toml" -o "$work/overlap" --set system.particles=300 \

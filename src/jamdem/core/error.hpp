@@ -1,10 +1,14 @@
 #pragma once
-/// Error types of the three tiers (docs/ARCHITECTURE.md, "Errors"):
+/// Error types (docs/ARCHITECTURE.md, "Errors"); the CLI prints the one-line message and exits
+/// with the code given:
 /// - JAMDEM_ASSERT: a broken invariant, checked in debug builds only.
-/// - InputError: bad input found at the edge (config, CLI, files); the CLI prints the one-line
-///   message and exits with code 2. The message names the key or file and the allowed range.
-/// - SimulationError: a run going wrong (NaN, deep overlap, blow-up); names particle, step, values
-///   and what to change. The CLI exits with code 3.
+/// - InputError (2): bad input found at the edge (config, CLI, input files). The message names
+///   the key or file and the allowed range.
+/// - SimulationError (3): a run going wrong (NaN, deep overlap, blow-up); names particle, step,
+///   values and what to change.
+/// - IoError (4): the operating system refused to write, rename, lock or list a file (disk
+///   full, permission denied); names the file and the system's reason.
+/// - BusyError (5): a run directory is locked by another live process; names its PID and host.
 #include <cassert>
 #include <stdexcept>
 #include <string>
@@ -18,6 +22,14 @@ struct InputError : std::runtime_error {
 };
 
 struct SimulationError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct IoError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct BusyError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 

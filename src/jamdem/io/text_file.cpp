@@ -1,12 +1,14 @@
 #include "jamdem/io/text_file.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <unistd.h>
 #include <zlib.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 
 #include "jamdem/core/error.hpp"
 
@@ -23,7 +25,8 @@ std::string read_maybe_gzipped(const std::string& path) {
     while ((got = gzread(file, buffer, sizeof buffer)) > 0) content.append(buffer, got);
     int error = Z_OK;
     const char* message = gzerror(file, &error);
-    const std::string reason = error != Z_OK && error != Z_STREAM_END ? message : "";
+    std::string reason = error != Z_OK && error != Z_STREAM_END ? message : "";
+    if (error == Z_ERRNO) reason = std::strerror(errno);
     gzclose(file);
     if (got < 0 || !reason.empty()) {
         throw InputError(fmt::format("{}: read error ({})", path, reason));
@@ -31,21 +34,40 @@ std::string read_maybe_gzipped(const std::string& path) {
     return content;
 }
 
+namespace {
+
+// Unique within the process; with the PID, unique among the processes sharing a directory.
+std::atomic<unsigned long> temporary_counter{0};
+
+[[noreturn]] void write_failed(const std::string& path, int error) {
+    throw IoError(fmt::format("{}: cannot write ({})", path, std::strerror(error)));
+}
+
+}  // namespace
+
 void write_atomically(const std::string& path, const std::string& content) {
-    const std::string temporary = path + ".tmp";
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out.write(content.data(), static_cast<std::streamsize>(content.size()));
-        out.flush();
-        if (!out) {
-            std::remove(temporary.c_str());
-            throw InputError(fmt::format("{}: cannot write", path));
+    const std::string temporary =
+        fmt::format("{}.tmp.{}.{}", path, static_cast<long>(getpid()), temporary_counter++);
+    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) write_failed(path, errno);
+    const char* data = content.data();
+    std::size_t left = content.size();
+    int error = 0;
+    while (left > 0 && error == 0) {
+        const ssize_t wrote = ::write(fd, data, left);
+        if (wrote < 0) {
+            if (errno != EINTR) error = errno;
+            continue;
         }
+        data += wrote;
+        left -= static_cast<std::size_t>(wrote);
     }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-        const std::string reason = std::strerror(errno);
-        std::remove(temporary.c_str());
-        throw InputError(fmt::format("{}: cannot write ({})", path, reason));
+    // Network file systems may report a full disk only when the file is closed.
+    if (::close(fd) != 0 && error == 0) error = errno;
+    if (error == 0 && std::rename(temporary.c_str(), path.c_str()) != 0) error = errno;
+    if (error != 0) {
+        ::unlink(temporary.c_str());
+        write_failed(path, error);
     }
 }
 

@@ -4,11 +4,14 @@
 
 namespace jamdem {
 
-/// The file's content, decompressed if it is gzip. Throws InputError naming the file.
+/// The file's content, decompressed if it is gzip. Throws InputError naming the file and the
+/// system's reason.
 std::string read_maybe_gzipped(const std::string& path);
 
-/// Writes `content` to path.tmp, then renames it over `path`, so that a reader (or a run killed
-/// mid-write) never sees a partial file. Throws InputError naming the file on failure.
+/// Writes `content` to a temporary file beside `path` (path.tmp.<pid>.<n>, a name no other
+/// writer uses), then renames it over `path`, so that a reader, a concurrent writer or a run
+/// killed mid-write never sees a partial file. Throws IoError naming `path` and the system's
+/// reason ("No space left on device") on failure, leaving no temporary behind.
 void write_atomically(const std::string& path, const std::string& content);
 
 }  // namespace jamdem

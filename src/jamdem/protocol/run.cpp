@@ -17,6 +17,7 @@
 #include "jamdem/io/analysis_report.hpp"
 #include "jamdem/io/binary.hpp"
 #include "jamdem/io/config.hpp"
+#include "jamdem/io/file_lock.hpp"
 #include "jamdem/io/lammps_data.hpp"
 #include "jamdem/io/snapshot_writer.hpp"
 #include "jamdem/io/text_file.hpp"
@@ -190,6 +191,7 @@ private:
     ResolvedRun resolved_;
     const std::function<void(const RunProgress&)>& report_;
     fs::path dir_;
+    std::optional<FileLock> lock_;  // on dir_/jamdem.lock, from prepare_directory() to the end
     int workers_ = 1;
     double min_radius_ = 0.0;
 
@@ -206,33 +208,60 @@ private:
 };
 
 void Driver::prepare_directory(RunOutcome& outcome) {
+    // The system's refusals (permissions, a file on the path) are IoErrors naming the reason;
+    // a directory that is no run of this configuration is an InputError. Every look inside is
+    // taken under the directory's lock, held until the run ends.
+    const std::string key = "output.directory = " + dir_.string();
     std::error_code ec;
+    const auto io_failed = [&](const char* what) {
+        return IoError(fmt::format("{}: cannot {} ({})", key, what, ec.message()));
+    };
+    const auto holds = [&](const std::string& name) {
+        const bool found = fs::exists(dir_ / name, ec);
+        if (ec) throw io_failed("inspect");
+        return found;
+    };
     const bool existed = fs::exists(dir_, ec);
-    if (existed && fs::exists(dir_ / "checkpoint.bin")) {
+    if (ec) throw io_failed("inspect");
+    if (existed && !fs::is_directory(dir_, ec)) {
+        throw InputError(key + ": exists and is not a directory; choose another directory");
+    }
+    fs::create_directories(dir_, ec);
+    if (ec) throw io_failed("create");
+    const bool had_lock_file = holds("jamdem.lock");
+    lock_.emplace(FileLock::try_acquire(path("jamdem.lock"), key));
+    const auto refuse = [&] {
+        lock_.reset();
+        if (!had_lock_file) fs::remove(dir_ / "jamdem.lock", ec);
+        return InputError(fmt::format("{}: exists and holds no resumable run of this "
+                                      "configuration; choose another directory", key));
+    };
+    if (holds("checkpoint.bin")) {
         load_checkpoint();
         outcome.resumed = true;
         outcome.already_complete = cursor_.phase == Phase::done;
         return;
     }
-    if (existed && !fs::is_empty(dir_, ec)) {
+    if (holds("config.toml")) {
         // A run killed before its first checkpoint leaves only its config: start it again.
-        const bool same_run_unstarted =
-            fs::exists(dir_ / "config.toml") &&
-            comparable(read_config(path("config.toml"))) == comparable(config_);
-        if (!same_run_unstarted) {
-            throw InputError(fmt::format("output.directory = {}: exists and holds no resumable "
-                                         "run of this configuration; choose another directory",
-                                         dir_.string()));
+        if (comparable(read_config(path("config.toml"))) != comparable(config_)) throw refuse();
+    } else {
+        // Without a config, only what a run writes before it: the lock, snapshots/, temporaries.
+        for (fs::directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec)) {
+            const std::string name = it->path().filename().string();
+            if (name != "jamdem.lock" && name != "snapshots" &&
+                name.find(".tmp.") == std::string::npos) {
+                throw refuse();
+            }
         }
+        if (ec) throw io_failed("list");
     }
     fs::create_directories(dir_ / "snapshots", ec);
-    if (ec) {
-        throw InputError(fmt::format("output.directory = {}: cannot create ({})", dir_.string(),
-                                     ec.message()));
-    }
+    if (ec) throw io_failed("create");
     try {
         write_atomically(path("config.toml"), to_toml(config_));
-    } catch (const InputError&) {
+    } catch (const IoError&) {
+        lock_.reset();
         if (!existed) fs::remove_all(dir_, ec);
         throw;
     }

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -15,6 +16,7 @@
 
 #include "jamdem/analysis/furnas.hpp"
 #include "jamdem/core/error.hpp"
+#include "jamdem/io/file_lock.hpp"
 #include "jamdem/io/text_file.hpp"
 #include "jamdem/protocol/run.hpp"
 
@@ -73,6 +75,7 @@ PointResult run_point(const SweepPoint& point) {
     r.x_small_realised = resolved.x_small;
     r.branch = outcome.branch;
     r.wall_seconds = outcome.wall_seconds;
+    r.computed = !outcome.already_complete;
     return r;
 }
 
@@ -121,46 +124,96 @@ std::string number(double v) { return std::isnan(v) ? "nan" : fmt::format("{:.10
 
 }  // namespace
 
+namespace {
+
+enum class Failure { none, simulation, input, io };
+
+// The exit class of a failed point: the gravest over the points decides the sweep's.
+Failure failure_of(const std::exception& e) {
+    if (dynamic_cast<const IoError*>(&e) != nullptr) return Failure::io;
+    if (dynamic_cast<const InputError*>(&e) != nullptr) return Failure::input;
+    return Failure::simulation;
+}
+
+// How long a worker waits before trying a point locked by another process again.
+constexpr std::chrono::milliseconds kBusyRetry{200};
+
+}  // namespace
+
 std::vector<PointResult> run_sweep(const SweepConfig& sweep, int jobs,
                                    const std::function<void(const SweepProgress&)>& report) {
     const std::vector<SweepPoint> points = sweep_points(sweep);
     std::error_code ec;
     fs::create_directories(fs::path(sweep.directory) / "points", ec);
     if (ec) {
-        throw InputError(fmt::format("sweep.directory = {}: cannot create ({})", sweep.directory,
-                                     ec.message()));
+        throw IoError(fmt::format("sweep.directory = {}: cannot create ({})", sweep.directory,
+                                  ec.message()));
     }
     const std::vector<std::size_t> order = longest_first(points);
 
     std::vector<PointResult> results(points.size());
     std::vector<bool> finished(points.size(), false);
     std::vector<std::string> errors(points.size());
-    std::atomic<std::size_t> next{0};
+    std::vector<Failure> failures(points.size(), Failure::none);
+    // Points are taken from `fresh` first, then from `busy`: those another process held when
+    // they were tried, retried until their holder finishes (they read back as complete) or dies
+    // (they resume from its checkpoint).
+    std::deque<std::size_t> fresh(order.begin(), order.end());
+    std::deque<std::size_t> busy;
     std::mutex mutex;
     std::size_t done = 0;
     std::size_t session_points = 0;  // points actually computed (not just found complete)
     const auto start = std::chrono::steady_clock::now();
 
     auto worker = [&] {
-        for (std::size_t k = next++; k < order.size(); k = next++) {
-            const std::size_t i = order[k];
-            const auto t0 = std::chrono::steady_clock::now();
+        for (;;) {
+            std::size_t i = 0;
+            bool retry = false;
+            {
+                std::lock_guard<std::mutex> lock(mutex);
+                if (!fresh.empty()) {
+                    i = fresh.front();
+                    fresh.pop_front();
+                } else if (!busy.empty()) {
+                    i = busy.front();
+                    busy.pop_front();
+                    retry = true;
+                } else {
+                    return;
+                }
+            }
+            if (retry) std::this_thread::sleep_for(kBusyRetry);
             PointResult r;
             std::string error;
+            Failure failure = Failure::none;
             try {
                 r = run_point(points[i]);
+            } catch (const BusyError& e) {
+                std::lock_guard<std::mutex> lock(mutex);
+                busy.push_back(i);
+                if (report && !retry) {
+                    SweepProgress p;
+                    p.done = done;
+                    p.total = order.size();
+                    p.point = points[i].name;
+                    p.busy = e.what();
+                    report(p);
+                }
+                continue;
             } catch (const std::exception& e) {
                 error = e.what();
+                failure = failure_of(e);
             }
-            const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             std::lock_guard<std::mutex> lock(mutex);
             ++done;
+            const bool computed = error.empty() && r.computed;
             if (error.empty()) {
                 results[i] = std::move(r);
                 finished[i] = true;
-                if (took > 1.0) ++session_points;
+                if (computed) ++session_points;
             } else {
                 errors[i] = error;
+                failures[i] = failure;
             }
             std::vector<PointResult> so_far;
             for (std::size_t j = 0; j < points.size(); ++j) {
@@ -171,6 +224,8 @@ std::vector<PointResult> run_sweep(const SweepConfig& sweep, int jobs,
                 SweepProgress p;
                 p.done = done;
                 p.total = order.size();
+                p.point = points[i].name;
+                p.computed = computed;
                 const double elapsed =
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
                 if (session_points > 0) {
@@ -185,14 +240,22 @@ std::vector<PointResult> run_sweep(const SweepConfig& sweep, int jobs,
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
-    // Points that share a run with one computed above read it back (it reports completion).
+    // Points that share a run with one computed above read it back (it reports completion);
+    // another sweep on the directory may be reading it back at the same moment.
     for (std::size_t i = 0; i < points.size(); ++i) {
         if (finished[i] || !errors[i].empty()) continue;
-        try {
-            results[i] = run_point(points[i]);
-            finished[i] = true;
-        } catch (const std::exception& e) {
-            errors[i] = e.what();
+        for (;;) {
+            try {
+                results[i] = run_point(points[i]);
+                finished[i] = true;
+            } catch (const BusyError&) {
+                std::this_thread::sleep_for(kBusyRetry);
+                continue;
+            } catch (const std::exception& e) {
+                errors[i] = e.what();
+                failures[i] = failure_of(e);
+            }
+            break;
         }
     }
     std::vector<PointResult> all;
@@ -202,12 +265,18 @@ std::vector<PointResult> run_sweep(const SweepConfig& sweep, int jobs,
     write_sweep_tables(sweep, all);
 
     std::string failed;
+    Failure gravest = Failure::none;
     for (std::size_t i = 0; i < points.size(); ++i) {
-        if (!errors[i].empty()) failed += fmt::format("\n  {}: {}", points[i].name, errors[i]);
+        if (errors[i].empty()) continue;
+        failed += fmt::format("\n  {}: {}", points[i].name, errors[i]);
+        gravest = std::max(gravest, failures[i]);
     }
     if (!failed.empty()) {
-        throw SimulationError("sweep points failed (the others are in the tables; run the sweep "
-                              "again to retry them):" + failed);
+        const std::string message = "sweep points failed (the others are in the tables; run the "
+                                    "sweep again to retry them):" + failed;
+        if (gravest == Failure::io) throw IoError(message);
+        if (gravest == Failure::input) throw InputError(message);
+        throw SimulationError(message);
     }
     return results;
 }
@@ -263,6 +332,8 @@ void write_sweep_tables(const SweepConfig& sweep, const std::vector<PointResult>
         const double x = i / 200.0;
         furnas += fmt::format("{},{}\n", number(x), number(furnas_phi_j(x, sweep.furnas_phi_rcp)));
     }
+    // Two sweeps on one directory write the tables one after the other, never interleaved.
+    const FileLock lock = FileLock::acquire((dir / "tables.lock").string());
     write_atomically((dir / "points.csv").string(), points);
     write_atomically((dir / "summary.csv").string(), summary);
     write_atomically((dir / "furnas.csv").string(), furnas);

@@ -4,6 +4,9 @@
 /// point is an ordinary run, a sweep resumes for free: finished points report completion,
 /// unfinished ones resume from their checkpoints. The tables (points.csv, summary.csv,
 /// furnas.csv) are derived from the points and rewritten atomically after every finished point.
+/// Each run directory is locked by the run computing it (protocol/run.hpp), so two sweeps on one
+/// directory share the points: each skips those the other holds, computes the rest and then
+/// waits for the skipped ones, resuming any whose holder died.
 /// δ = 1 is monodisperse whatever X_S, so it gets the single point X_S = 0; X_S = 0 is
 /// monodisperse whatever δ, so all its points share the run d1_x0_s<seed>.
 #include <functional>
@@ -38,6 +41,7 @@ struct PointResult {
     double x_small_realised = 0.0;
     BranchAnalysis branch;
     double wall_seconds = 0.0;
+    bool computed = false;  // computed or resumed now, not read back as complete
 };
 
 /// The points in table order (δ, X_S, seed ascending). Throws InputError naming the point when
@@ -49,21 +53,28 @@ std::vector<SweepPoint> sweep_points(const SweepConfig& sweep);
 /// ones fill the gaps.
 std::vector<std::size_t> longest_first(const std::vector<SweepPoint>& points);
 
-/// Runs (or resumes, or reads back if finished) one point.
+/// Runs (or resumes, or reads back if finished) one point. Throws BusyError when another
+/// process holds its run directory.
 PointResult run_point(const SweepPoint& point);
 
 struct SweepProgress {
     std::size_t done = 0;
     std::size_t total = 0;
     double eta_seconds = -1.0;
+    std::string point;      // the point just finished, or found busy
+    bool computed = false;  // the point was computed (resumed) now, not read back
+    std::string busy;       // non-empty: the point is locked by another process (who holds it)
 };
 
 /// Runs every point not yet finished with `jobs` points at a time; returns all results in
-/// table order. report is called after every finished point (from one thread at a time).
+/// table order. report is called after every finished point and when a point is first found
+/// busy (from one thread at a time). Failed points are listed in one error of the gravest class
+/// among them (IoError, InputError, SimulationError) after the others have finished.
 std::vector<PointResult> run_sweep(const SweepConfig& sweep, int jobs,
                                    const std::function<void(const SweepProgress&)>& report = {});
 
-/// Writes points.csv, summary.csv and furnas.csv into the sweep directory.
+/// Writes points.csv, summary.csv and furnas.csv into the sweep directory, holding
+/// tables.lock there while it does.
 void write_sweep_tables(const SweepConfig& sweep, const std::vector<PointResult>& results);
 
 }  // namespace jamdem
