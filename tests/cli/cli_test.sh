@@ -47,6 +47,18 @@ expect 2 "stiffness" -- analyze "$data/lammps_frames.dump.gz" --stiffness 0
 printf 'ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n1 1 0.1 0.1 0.1 0.05\n' >"$work/cut.dump"
 expect 2 "cut.dump:10: file ends after 1 of 2 atoms" -- analyze "$work/cut.dump"
 expect 2 "no_such_file" -- analyze "$data/no_such_file.dump"
+# A box narrower than twice the reach of the neighbour grid: two spheres (R = 0.26 m, linear
+# k_n = 1e5 N/m) 0.5 m apart touch through both x images, each overlap 0.02 m: U = 2 k α²/2 =
+# 40 J, p = 2 r k α / (3 V) = 666.67 Pa. The same two at one position are an error.
+tiny='ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n'
+printf "$tiny"'1 1 0.25 0.5 0.5 0.26\n2 1 0.75 0.5 0.5 0.26\n' >"$work/tiny.dump"
+expect 0 "contacts = 2, Z = 2.0000" -- analyze "$work/tiny.dump"
+expect 0 "p = 6.666667e+02 Pa (virial 6.666667e+02 Pa)" -- analyze "$work/tiny.dump"
+expect 0 "E_pot = 4.000000e+01 J" -- analyze "$work/tiny.dump"
+printf "$tiny"'1 1 0.25 0.5 0.5 0.26\n2 1 0.25 0.5 0.5 0.26\n' >"$work/same.dump"
+expect 2 "atoms 1 and 2 are at the same position" -- analyze "$work/same.dump"
+printf "$tiny"'1 1 0.25 0.5 0.5 0.6\n2 1 0.75 0.5 0.5 0.26\n' >"$work/huge.dump"
+expect 2 "below the largest diameter 1.2 m" -- analyze "$work/huge.dump"
 expect 0 "X_S\* = .* = 0.2647, phi = .* = 0.8704" -- furnas
 expect 0 "0.5000    1.2800    0.7805    0.7805" -- furnas --step 0.1
 expect 2 "phi-rcp.*(0, 1)" -- furnas --phi-rcp 1.5

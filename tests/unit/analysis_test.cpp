@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <tuple>
 
 #include "jamdem/analysis/contacts.hpp"
 #include "jamdem/analysis/furnas.hpp"
 #include "jamdem/analysis/jamming.hpp"
 #include "jamdem/analysis/state_analysis.hpp"
+#include "jamdem/core/error.hpp"
 #include "jamdem/protocol/bidisperse.hpp"
 #include "support/scenes.hpp"
 
@@ -180,6 +183,84 @@ TEST(Contacts, GridContactsEqualBruteForceAndPartialNumbersBalance) {
         EXPECT_NEAR(c.z_total(), 2.0 * network.pairs.size() / (n_l + n_s), 1e-12);
         const double sum = n_l * (c.z(0, 0) + c.z(0, 1)) + n_s * (c.z(1, 0) + c.z(1, 1));
         EXPECT_NEAR(sum, 2.0 * network.pairs.size(), 1e-9 * sum);
+    }
+}
+
+TEST(Contacts, PeriodicImagePairsEqualBruteForceWhereTheMinimumImageHolds) {
+    const Snapshot s = test::random_system(800, 0.5, 0.5, 0.7, 9);
+    for (const double skin : {0.0, 2e-4}) {
+        const PairList images = periodic_image_pairs(s.particles, s.box, skin);
+        const PairList nearest = brute_force_pairs(s.particles, s.box, skin);
+        const auto triples = [](const PairList& l) {
+            std::vector<std::tuple<Index, Index, int>> t;
+            for (Index i = 0; i + 1 < l.offsets.size(); ++i) {
+                for (Index k = l.offsets[i]; k < l.offsets[i + 1]; ++k) {
+                    t.emplace_back(i, l.neighbors[k], l.image[k]);
+                }
+            }
+            std::sort(t.begin(), t.end());
+            return t;
+        };
+        EXPECT_EQ(triples(images), triples(nearest)) << skin;
+        EXPECT_GT(nearest.pair_count(), 0u);
+    }
+}
+
+// The same packing in a box too small for the grid (searched over all periodic images) and
+// repeated 2 × 2 × 2 times in a box the grid searches: the same state, so the intensive
+// measures agree and the extensive ones scale by 8.
+TEST(StateAnalysis, SmallBoxEqualsItsReplicaThatTheGridSearches) {
+    Snapshot small = test::random_system(16, 0.6, 0.3, 0.66, 4);
+    double r_max = 0.0;
+    for (double r : small.particles.radius) r_max = std::max(r_max, r);
+    const double side = small.box.lengths().x;
+    ASSERT_LT(side, 4.0 * r_max);   // the grid would refuse it
+    ASSERT_GE(side, 2.0 * r_max);   // no sphere reaches its own image
+    Snapshot big{{}, PeriodicBox({2 * side, 2 * side, 2 * side})};
+    for (int copy = 0; copy < 8; ++copy) {
+        const Vec3 offset{side * (copy & 1), side * (copy >> 1 & 1), side * (copy >> 2 & 1)};
+        for (std::size_t i = 0; i < small.particles.size(); ++i) {
+            big.particles.add(small.particles.position[i] + offset, small.particles.radius[i],
+                              2000.0, small.particles.species[i]);
+        }
+    }
+    const StateAnalysis a = analyze_state(small, paper_model());
+    const StateAnalysis b = analyze_state(big, paper_model());
+    ASSERT_GT(a.contacts, small.particles.size());  // a dense, multiply connected state
+    EXPECT_EQ(8 * a.contacts, b.contacts);
+    EXPECT_EQ(8 * a.rattlers, b.rattlers);
+    for (int n = 0; n < 2; ++n) {
+        for (int m = 0; m < 2; ++m) EXPECT_EQ(8 * a.by_species.c(n, m), b.by_species.c(n, m));
+    }
+    EXPECT_NEAR(a.phi, b.phi, 1e-14);
+    EXPECT_NEAR(a.z_network, b.z_network, 1e-12);
+    EXPECT_NEAR(a.pressure, b.pressure, 1e-10 * a.pressure);
+    EXPECT_NEAR(8 * a.potential_energy, b.potential_energy, 1e-10 * b.potential_energy);
+    EXPECT_NEAR(a.max_relative_overlap, b.max_relative_overlap, 1e-12);
+}
+
+TEST(StateAnalysis, BoxBelowTheLargestDiameterIsAnInputError) {
+    Snapshot s{{}, PeriodicBox({1.0, 1.0, 1.0})};
+    s.particles.add({0.5, 0.5, 0.5}, 0.51, 2000.0, 0);
+    s.particles.add({0.1, 0.1, 0.1}, 0.1, 2000.0, 0);
+    try {
+        analyze_state(s, paper_model());
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("below the largest diameter 1.02 m"), std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(StateAnalysis, CoincidentParticlesAreAnInputErrorNamingThem) {
+    Snapshot s = test::random_system(200, 0.5, 0.5, 0.6, 2);
+    s.particles.position[17] = s.particles.position[4];
+    try {
+        analyze_state(s, paper_model());
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("atoms 5 and 18 are at the same position"),
+                  std::string::npos) << e.what();
     }
 }
 

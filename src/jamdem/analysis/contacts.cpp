@@ -1,16 +1,34 @@
 #include "jamdem/analysis/contacts.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
+#include "jamdem/core/error.hpp"
 #include "jamdem/neighbor/hgrid.hpp"
 
 namespace jamdem {
 
 PairList contact_candidates(const Snapshot& snapshot, double threshold) {
-    PairList list;
-    HierarchicalGrid grid;
-    grid.build(snapshot.particles, snapshot.box, std::max(0.0, -threshold), list);
-    return list;
+    const Particles& p = snapshot.particles;
+    const double skin = std::max(0.0, -threshold);
+    const double r_max = p.size() == 0 ? 0.0 : *std::max_element(p.radius.begin(), p.radius.end());
+    const double reach = 2.0 * r_max + skin;
+    const Vec3& len = snapshot.box.lengths();
+    const double side = std::min({len.x, len.y, len.z});
+    if (side > 2.0 * reach) {
+        PairList list;
+        HierarchicalGrid grid;
+        grid.build(p, snapshot.box, skin, list);
+        return list;
+    }
+    if (side < reach) {
+        throw InputError(fmt::format(
+            "box side {:.4g} m is below the largest diameter {:.4g} m{}: a sphere would reach "
+            "its own periodic image; not a packing",
+            side, 2.0 * r_max, skin > 0.0 ? fmt::format(" plus {:.4g} m (-threshold)", skin) : ""));
+    }
+    return periodic_image_pairs(p, snapshot.box, skin);
 }
 
 ContactNetwork find_contacts(const Snapshot& snapshot, const PairList& candidates,
@@ -23,6 +41,13 @@ ContactNetwork find_contacts(const Snapshot& snapshot, const PairList& candidate
         for (Index k = candidates.offsets[i]; k < candidates.offsets[i + 1]; ++k) {
             const Index j = candidates.neighbors[k];
             const double r = norm(p.position[i] - p.position[j] + shift[candidates.image[k]]);
+            if (r == 0.0) {
+                throw InputError(fmt::format(
+                    "atoms {} and {} are at the same position ({:.17g}, {:.17g}, {:.17g}): the "
+                    "contact normal is undefined; not a packing",
+                    p.tag[i] + 1, p.tag[j] + 1, p.position[i].x, p.position[i].y,
+                    p.position[i].z));
+            }
             if (p.radius[i] + p.radius[j] - r <= threshold) continue;
             out.pairs.emplace_back(std::min(i, j), std::max(i, j));
             ++out.degree[i];

@@ -4,8 +4,10 @@
 /// after iterative rattler removal. Pure functions over a snapshot: nothing here changes a
 /// particle. Works for any number of species (the species index of each particle).
 ///
-/// Precondition of every function: positions wrapped into the box (PeriodicBox::wrap), and the
-/// box at least 2 (2 R_max + max(0, −threshold)) wide per axis (HierarchicalGrid's contract).
+/// Precondition of every function: positions wrapped into the box (PeriodicBox::wrap). A box
+/// wider than 2 (2 R_max + max(0, −threshold)) per axis is searched with HierarchicalGrid, a
+/// narrower one over all 27 nearest periodic images (periodic_image_pairs): there a pair may
+/// touch through two images, which are two contacts.
 /// Conventions: C_nm is the number of contact ends of species-n particles that touch a
 /// species-m particle, summed over the species-n particles, so C_nm = C_mn, and an n–n contact
 /// counts twice in C_nn. Z_nm = C_nm / N_n, hence N_L Z_LS = N_S Z_SL (docs/analysis.md).
@@ -18,19 +20,22 @@
 
 namespace jamdem {
 
-/// Contacts as an undirected graph: each contact once as (i, j) with i < j, plus per-particle
-/// contact counts.
+/// Contacts as an undirected graph: each contact once as (i, j) with i < j (twice for a pair
+/// touching through two periodic images of a small box), plus per-particle contact counts.
 struct ContactNetwork {
     std::vector<std::pair<Index, Index>> pairs;  // i < j, sorted
     std::vector<Index> degree;                   // contacts of each particle
 };
 
-/// Candidate pairs for contacts with overlap α > threshold [m]: HierarchicalGrid with skin
-/// max(0, −threshold). Shared with the pressure measurement so the grid is built once.
+/// Candidate pairs for contacts with overlap α > threshold [m] with skin max(0, −threshold):
+/// HierarchicalGrid, or all periodic images in a small box. Shared with the pressure
+/// measurement so the search runs once. Throws InputError when a box side is below the
+/// largest diameter plus that skin (a sphere would reach its own image).
 PairList contact_candidates(const Snapshot& snapshot, double threshold);
 
 /// Contacts with overlap α = R_i + R_j − |r_ij| > threshold [m] among `candidates`, which must
-/// hold every such pair (as contact_candidates() builds them).
+/// hold every such pair (as contact_candidates() builds them). Throws InputError naming the
+/// atoms when two candidates coincide.
 ContactNetwork find_contacts(const Snapshot& snapshot, const PairList& candidates,
                              double threshold = 0.0);
 

@@ -51,7 +51,8 @@ struct StateAnalysis {
     double stiffness = 0.0;                 // k_n used [N/m]
 };
 
-/// Measures one state. Throws InputError when the box is too small for the neighbor grid.
+/// Measures one state. Throws InputError when a box side is below the largest diameter or two
+/// particles coincide (contacts.hpp).
 StateAnalysis analyze_state(const Snapshot& snapshot, const ContactModel& model,
                             const StateAnalysisOptions& options = {});
 

@@ -65,4 +65,10 @@ inline std::vector<std::pair<Index, Index>> sorted_pairs(const PairList& list) {
 /// The O(N²) twin of every pair-list builder: checks all pairs i < j.
 PairList brute_force_pairs(const Particles& particles, const PeriodicBox& box, double skin);
 
+/// For boxes too small for the minimum image (a side below 2 (2 R_max + skin)): every pair
+/// i < j once per periodic image of j, among the 27 nearest, with |r_ij| < R_i + R_j + skin, so
+/// a pair may appear twice or more. Complete while every side is at least 2 R_max + skin: then
+/// no sphere reaches its own image and every image within reach is one of those 27. O(27 N²).
+PairList periodic_image_pairs(const Particles& particles, const PeriodicBox& box, double skin);
+
 }  // namespace jamdem
