@@ -33,6 +33,10 @@ add_test(NAME cli.run_errors_and_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_test.sh $<TARGET_FILE:jamdem>
           ${PROJECT_SOURCE_DIR}/configs)
 
+# Sixteen kinds of hostile input: exit code 2, one line, nothing written.
+add_test(NAME cli.bad_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:jamdem>)
+
 # I/O failures: exit code 4 naming the file and the reason; a full disk; permissions.
 add_test(NAME cli.io_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/io_errors_test.sh $<TARGET_FILE:jamdem>
