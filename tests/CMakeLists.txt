@@ -1,14 +1,24 @@
 find_package(GTest CONFIG REQUIRED)
 include(GoogleTest)
 
-add_executable(jamdem_tests
-  physics/collision_test.cpp
-  physics/conservation_test.cpp
-  physics/derivative_test.cpp
-  physics/fire_test.cpp
-  protocol/run_test.cpp
+# One GoogleTest binary per tier, each discovered test labelled with its tier:
+#   unit      pieces alone (grid, lists, readers, analysis, threads): the fast tier, ctest -L unit
+#   physics   the engine against closed forms, conservation laws and itself across threads
+#   protocol  whole runs that jam
+# The script tests carry cli, python and slow; fuzz targets (tests/fuzz) carry fuzz. The unit
+# tests whose code path depends on the scheduler's timing (threads put to sleep, more threads
+# than cores) carry timing instead of unit.
+function(jamdem_gtest target)
+  add_executable(${target} ${ARGN})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE
+    JAMDEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_link_libraries(${target} PRIVATE jamdem::core GTest::gtest_main)
+endfunction()
+
+set(timing_tests "ThreadTeam.ThreadsWakeFromSleep*:ThreadTeam.TeamsOnMoreThreadsThanCores*")
+jamdem_gtest(jamdem_unit_tests
   unit/analysis_test.cpp
-  unit/determinism_test.cpp
   unit/flush_denormals_test.cpp
   unit/force_schedule_test.cpp
   unit/hgrid_test.cpp
@@ -18,11 +28,24 @@ add_executable(jamdem_tests
   unit/regime_test.cpp
   unit/thread_team_test.cpp
 )
-target_include_directories(jamdem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(jamdem_tests PRIVATE
-  JAMDEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_link_libraries(jamdem_tests PRIVATE jamdem::core GTest::gtest_main)
-gtest_discover_tests(jamdem_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(jamdem_unit_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${timing_tests}"
+  PROPERTIES LABELS unit)
+gtest_discover_tests(jamdem_unit_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${timing_tests}"
+  PROPERTIES LABELS timing)
+
+jamdem_gtest(jamdem_physics_tests
+  physics/collision_test.cpp
+  physics/conservation_test.cpp
+  physics/derivative_test.cpp
+  physics/determinism_test.cpp
+  physics/fire_test.cpp
+)
+gtest_discover_tests(jamdem_physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS physics)
+
+jamdem_gtest(jamdem_protocol_tests
+  protocol/run_test.cpp
+)
+gtest_discover_tests(jamdem_protocol_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS protocol)
 
 # The CLI as a user meets it: exit codes and one-line errors.
 add_test(NAME cli.errors_and_exit_codes
@@ -93,3 +116,15 @@ if(LAMMPS_EXECUTABLE)
     set_tests_properties(validation.lammps_branch_${name} PROPERTIES LABELS slow TIMEOUT 1800)
   endforeach()
 endif()
+
+# Labels of the script tests by name: cli.* and python.*; the LAMMPS twin is a physics check.
+get_property(script_tests DIRECTORY PROPERTY TESTS)
+foreach(t IN LISTS script_tests)
+  if(t MATCHES "^cli\\.")
+    set_tests_properties(${t} PROPERTIES LABELS cli)
+  elseif(t MATCHES "^python\\.")
+    set_tests_properties(${t} PROPERTIES LABELS python)
+  elseif(t MATCHES "^lammps\\.")
+    set_tests_properties(${t} PROPERTIES LABELS physics)
+  endif()
+endforeach()
