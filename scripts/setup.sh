@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian packages jamdem needs to build and test, when they are missing.
+# Usage: setup.sh [fuzz]
 set -euo pipefail
 packages=(g++ cmake ninja-build pkg-config zlib1g-dev libfmt-dev libcli11-dev
           libtomlplusplus-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
           libopenmpi-dev openmpi-bin python3-matplotlib python3-numpy lammps)
+# `setup.sh fuzz`: also Debian's clang and its libFuzzer runtime, for the fuzz preset.
+if [ "${1:-}" = fuzz ]; then packages+=(clang-14 libclang-rt-14-dev); fi
 missing=()
 for p in "${packages[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -21,6 +21,8 @@ jamdem_gtest(jamdem_unit_tests
   unit/analysis_test.cpp
   unit/flush_denormals_test.cpp
   unit/force_schedule_test.cpp
+  unit/fuzz_findings_test.cpp
+  fuzz/targets.cpp
   unit/hgrid_test.cpp
   unit/initial_packing_test.cpp
   unit/lammps_data_test.cpp

@@ -35,10 +35,17 @@ expect 4 "sweep.directory = $work/a_file/sweep: cannot create (Not a directory)"
     "$jamdem" sweep -q "$configs/quick_diagram.toml" -o "$work/a_file/sweep"
 
 # Directories this user may not write. Root ignores permissions, so as root the commands run
-# with the privileges of nobody.
+# with the privileges of nobody, on copies of the binary and the inputs that nobody can read
+# wherever the checkout lies.
 as_user=()
 [ "$(id -u)" -eq 0 ] && as_user=(setpriv --reuid=65534 --regid=65534 --clear-groups)
 chmod 755 "$work"
+install -m 755 "$jamdem" "$work/jamdem"
+install -m 644 "$configs/quickstart.toml" "$work/quickstart.toml"
+install -m 644 "$(dirname "$0")/../data/three_spheres.data" "$work/three_spheres.data"
+jamdem=$work/jamdem
+run=(run -q "$work/quickstart.toml" --set system.particles=300 --set protocol.phi_end=0.62
+     --set output.checkpoint_every=3000)
 mkdir -m 555 "$work/read_only"
 mkdir -m 700 "$work/private"
 "$jamdem" "${run[@]}" -o "$work/done" >/dev/null || fail "reference run failed"
@@ -52,7 +59,7 @@ expect 4 "output.directory = $work/private/run: cannot inspect (Permission denie
 expect 4 "$work/done/jamdem.lock: cannot open the lock file (Permission denied)" -- \
     "${as_user[@]}" "$jamdem" "${run[@]}" -o "$work/done"
 expect 4 "$work/read_only/analysis.json: cannot write (Permission denied)" -- \
-    "${as_user[@]}" "$jamdem" analyze "$(dirname "$0")/../data/three_spheres.data" \
+    "${as_user[@]}" "$jamdem" analyze "$work/three_spheres.data" \
     --json "$work/read_only/analysis.json"
 
 # A full disk: a file system of 96 KiB (a tmpfs in a private mount namespace). The run stops

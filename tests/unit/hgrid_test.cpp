@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "jamdem/core/rng.hpp"
 #include "jamdem/neighbor/hgrid.hpp"
 #include "jamdem/neighbor/verlet_list.hpp"
 #include "support/scenes.hpp"
@@ -102,6 +103,30 @@ TEST(Hgrid, TinyBoxWithFewCellsPerSide) {
     const auto expected = sorted_pairs(brute_force_pairs(s.particles, s.box, skin));
     EXPECT_EQ(sorted_pairs(list), expected);
     EXPECT_EQ(list.pair_count(), expected.size());
+}
+
+// Spheres of 1 µm and 10 µm in a 1 m box would need 10^17 cells of their size: the grid
+// coarsens to a bounded number of cells and still finds exactly the brute-force pairs.
+TEST(Hgrid, DiluteBoxGetsBoundedCellsAndTheSamePairs) {
+    const PeriodicBox box({1.0, 1.0, 1.0});
+    Particles p;
+    Rng rng(3);
+    for (int i = 0; i < 400; ++i) {
+        const Vec3 r{rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1)};
+        p.add(r, i % 2 == 0 ? 1e-6 : 1e-5, 2000, static_cast<Species>(i % 2));
+        if (i % 4 == 0) p.add(box.wrap(r + Vec3{1e-5, 0, 0}), 1e-5, 2000, 1);  // an overlapping pair
+    }
+    HierarchicalGrid grid;
+    PairList list;
+    grid.build(p, box, 0.0, list);
+    double cells = 0;
+    for (const auto& level : grid.levels()) {
+        cells += double(level.cells[0]) * level.cells[1] * level.cells[2];
+    }
+    EXPECT_LE(cells, double(1 << 24));
+    const auto expected = sorted_pairs(brute_force_pairs(p, box, 0.0));
+    EXPECT_GT(expected.size(), 0u);
+    EXPECT_EQ(sorted_pairs(list), expected);
 }
 
 TEST(Hgrid, RefusesBoxTooSmallForMinimumImage) {

@@ -9,6 +9,10 @@
 
 namespace jamdem {
 
+namespace {
+constexpr double kGridCellsWorthABruteForce = 1 << 20;
+}  // namespace
+
 PairList contact_candidates(const Snapshot& snapshot, double threshold) {
     const Particles& p = snapshot.particles;
     const double skin = std::max(0.0, -threshold);
@@ -17,6 +21,16 @@ PairList contact_candidates(const Snapshot& snapshot, double threshold) {
     const Vec3& len = snapshot.box.lengths();
     const double side = std::min({len.x, len.y, len.z});
     if (side > 2.0 * reach) {
+        // A few spheres in a vast box: all pairs cost less than the grid's cells.
+        const double r_min =
+            p.size() == 0 ? r_max : *std::min_element(p.radius.begin(), p.radius.end());
+        const double cell = 2.0 * r_min + skin;  // > 0: radii are
+        const double cells = std::max(1.0, len.x / cell) * std::max(1.0, len.y / cell) *
+                             std::max(1.0, len.z / cell);
+        const double n = static_cast<double>(p.size());
+        if (cells > kGridCellsWorthABruteForce && n * n < cells) {
+            return brute_force_pairs(p, snapshot.box, skin);
+        }
         PairList list;
         HierarchicalGrid grid;
         grid.build(p, snapshot.box, skin, list);

@@ -28,7 +28,8 @@ struct ContactNetwork {
 };
 
 /// Candidate pairs for contacts with overlap α > threshold [m] with skin max(0, −threshold):
-/// HierarchicalGrid, or all periodic images in a small box. Shared with the pressure
+/// HierarchicalGrid; all pairs when they are fewer than the grid's cells (a few spheres in a
+/// vast box); all periodic images in a small box. Shared with the pressure
 /// measurement so the search runs once. Throws InputError when a box side is below the
 /// largest diameter plus that skin (a sphere would reach its own image).
 PairList contact_candidates(const Snapshot& snapshot, double threshold);

@@ -52,7 +52,8 @@ public:
         field(n);
         if (n > (bytes_.size() - offset_) / sizeof(T)) fail();
         values.resize(n);
-        std::memcpy(values.data(), take(n * sizeof(T)), n * sizeof(T));
+        const char* from = take(n * sizeof(T));
+        if (n > 0) std::memcpy(values.data(), from, n * sizeof(T));  // data() may be null for 0
     }
     void field(std::string& text) {
         std::uint64_t n = 0;

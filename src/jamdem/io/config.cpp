@@ -17,6 +17,7 @@ namespace jamdem {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kMaxListValues = 10000;  // of a {from, to, step} range in a sweep file
 
 // Reads typed values from one TOML table, remembering which keys were used, so that unknown keys
 // can be reported afterwards.
@@ -295,7 +296,12 @@ std::vector<double> number_list(const toml::node* node, const std::string& key,
         auto step = (*t)["step"].value<double>();
         if (!from || !to || !step || t->size() != 3) fail("must be {from = a, to = b, step = s}");
         if (!(*step > 0.0) || *to < *from) fail("needs step > 0 and to ≥ from");
-        const auto n = static_cast<long>(std::floor((*to - *from) / *step + 1e-3));
+        const double steps = std::floor((*to - *from) / *step + 1e-3);
+        if (!(steps < kMaxListValues)) {
+            fail(fmt::format("gives {:.3g} values; at most {} are allowed", steps + 1.0,
+                             static_cast<long>(kMaxListValues)));
+        }
+        const auto n = static_cast<long>(steps);
         for (long i = 0; i <= n; ++i) values.push_back(*from + static_cast<double>(i) * *step);
     } else {
         fail("must be a list of numbers or {from, to, step}");
@@ -312,8 +318,13 @@ RunConfig parse_config(const std::string& text, const std::string& origin,
 }
 
 SweepConfig read_sweep_config(const std::string& path, const std::vector<std::string>& overrides) {
-    const std::string origin = path.empty() ? "command line" : path;
-    toml::table root = parse_toml(path.empty() ? "" : read_maybe_gzipped(path), origin, overrides);
+    if (path.empty()) return parse_sweep_config("", "command line", overrides);
+    return parse_sweep_config(read_maybe_gzipped(path), path, overrides);
+}
+
+SweepConfig parse_sweep_config(const std::string& text, const std::string& origin,
+                               const std::vector<std::string>& overrides) {
+    toml::table root = parse_toml(text, origin, overrides);
     SweepConfig sweep;
     const toml::table* table = root["sweep"].as_table();
     if (table == nullptr) throw InputError(origin + ": a sweep file needs a [sweep] section");

@@ -23,6 +23,10 @@ RunConfig parse_config(const std::string& text, const std::string& origin,
 SweepConfig read_sweep_config(const std::string& path,
                               const std::vector<std::string>& overrides = {});
 
+/// Parses and validates a sweep file's TOML text; `origin` names it in errors.
+SweepConfig parse_sweep_config(const std::string& text, const std::string& origin,
+                               const std::vector<std::string>& overrides = {});
+
 /// The fully resolved config as TOML, every key written out; parse_config(to_toml(c)) == c.
 std::string to_toml(const RunConfig& config);
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "jamdem/core/error.hpp"
+#include "jamdem/io/packing_checks.hpp"
 #include "jamdem/io/text_file.hpp"
 
 namespace jamdem {
@@ -24,9 +25,16 @@ bool is_blank(const std::string& s) { return s.find_first_not_of(" \t\r") == std
 }  // namespace
 
 Snapshot read_lammps_data(const std::string& path) {
-    std::istringstream in(read_maybe_gzipped(path));
+    return parse_lammps_data(read_maybe_gzipped(path), path);
+}
+
+Snapshot parse_lammps_data(std::string text, const std::string& origin) {
+    // Each atom takes a line of at least two characters: a bound on N before anything is sized
+    // by it.
+    const std::size_t max_atoms = text.size() / 2;
+    std::istringstream in(std::move(text));
     auto fail = [&](std::size_t line, const std::string& what) {
-        return InputError(fmt::format("{}:{}: {}", path, line, what));
+        return InputError(fmt::format("{}:{}: {}", origin, line, what));
     };
 
     std::string line;
@@ -43,7 +51,13 @@ Snapshot read_lammps_data(const std::string& path) {
         if (is_blank(s)) continue;
         std::istringstream words(s);
         if (s.find("atoms") != std::string::npos && s.find("atom types") == std::string::npos) {
-            words >> atoms;
+            long long count = 0;
+            words >> count;
+            if (!words.fail() && (count < 1 || static_cast<unsigned long long>(count) > max_atoms)) {
+                throw fail(line_no, fmt::format("{} atoms: the count must be in [1, {}] (one "
+                                                "line per atom in this file)", count, max_atoms));
+            }
+            atoms = static_cast<std::size_t>(count);
         } else if (s.find("xlo xhi") != std::string::npos) {
             words >> lo[0] >> hi[0];
             have_box[0] = true;
@@ -66,8 +80,13 @@ Snapshot read_lammps_data(const std::string& path) {
         if (!have_box[a] || !(hi[a] > lo[a])) throw fail(line_no, "missing or empty box bounds");
     }
 
+    const Vec3 lengths{hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
+    if (!box_is_usable(lengths)) {
+        throw fail(line_no, fmt::format("box sides {:.4g} x {:.4g} x {:.4g}: each must be finite "
+                                        "and above 1e-308", lengths.x, lengths.y, lengths.z));
+    }
     Snapshot out;
-    out.box = PeriodicBox({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    out.box = PeriodicBox(lengths);
     std::vector<std::size_t> slot_of_id(atoms + 1, atoms);
     bool have_atoms = false;
     while (!section.empty()) {
@@ -90,11 +109,17 @@ Snapshot read_lammps_data(const std::string& path) {
                 if (id < 1 || id > atoms || slot_of_id[id] != atoms) {
                     throw fail(line_no, fmt::format("atom id {} is out of range or repeated", id));
                 }
-                if (type < 1 || type > 255 || !(diameter > 0) || !(density > 0)) {
+                if (type < 1 || type > 255 || !(diameter > 0) || !(density > 0) ||
+                    !std::isfinite(diameter * density)) {
                     throw fail(line_no, "type must be in [1, 255], diameter and density > 0");
                 }
+                const Vec3 r{x - lo[0], y - lo[1], z - lo[2]};
+                if (!(std::isfinite(r.x + r.y + r.z) && position_is_wrappable(r, lengths))) {
+                    throw fail(line_no, fmt::format("atom {} lies more than 1e15 box lengths "
+                                                    "outside the box", id));
+                }
                 slot_of_id[id] = out.particles.size();
-                out.particles.add({x - lo[0], y - lo[1], z - lo[2]}, 0.5 * diameter, density,
+                out.particles.add(r, 0.5 * diameter, density,
                                   static_cast<Species>(type - 1));
                 out.particles.tag.back() = static_cast<Index>(id - 1);
                 ++read;

@@ -13,6 +13,9 @@ namespace jamdem {
 /// Throws InputError naming the file and line for anything malformed or truncated.
 Snapshot read_lammps_data(const std::string& path);
 
+/// The same for the file's text (decompressed); `origin` names it in errors.
+Snapshot parse_lammps_data(std::string text, const std::string& origin);
+
 /// The text of a data file LAMMPS' read_data takes (atom_style sphere, with Velocities, 17
 /// digits, positions wrapped, ids = tag + 1, sorted by id). It declares at least 2 atom types,
 /// so that scripts written for the bidisperse system (../shared/peers/lammps/common.lmp groups

@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "jamdem/core/error.hpp"
+#include "jamdem/io/packing_checks.hpp"
 #include "jamdem/io/text_file.hpp"
 
 namespace jamdem {
@@ -57,9 +58,8 @@ struct Columns {
 
 class DumpParser {
 public:
-    DumpParser(const std::string& path, const DumpReadOptions& options)
-        : path_(path), options_(options), text_(read_maybe_gzipped(path)),
-          lines_(split_lines(text_)) {}
+    DumpParser(std::string text, const std::string& origin, const DumpReadOptions& options)
+        : path_(origin), options_(options), text_(std::move(text)), lines_(split_lines(text_)) {}
 
     std::vector<DumpFrame> frames() {
         std::vector<DumpFrame> out;
@@ -154,8 +154,13 @@ private:
                 throw fail(next_ + 1, "expected box bounds 'lo hi' with hi > lo");
             }
         }
+        const Vec3 lengths{hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
+        if (!box_is_usable(lengths)) {
+            throw fail(next_, fmt::format("box sides {:.4g} x {:.4g} x {:.4g}: each must be "
+                                          "finite and above 1e-308", lengths.x, lengths.y, lengths.z));
+        }
         ++next_;
-        out.snapshot.box = PeriodicBox({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+        out.snapshot.box = PeriodicBox(lengths);
         const auto names = split_words(expect_item("ATOMS"));
         const Columns columns = find_columns(names);
         for (int c : columns.extra) out.extra_names.emplace_back(names[static_cast<std::size_t>(c)]);
@@ -261,6 +266,10 @@ private:
         const PeriodicBox& box = frame.snapshot.box;
         Vec3 r{at(columns.position[0]), at(columns.position[1]), at(columns.position[2])};
         r = columns.scaled ? box.from_fractional(r) : r - Vec3{lo[0], lo[1], lo[2]};
+        if (!(std::isfinite(r.x + r.y + r.z) && position_is_wrappable(r, box.lengths()))) {
+            throw fail(next_ + 1, fmt::format("atom {} lies more than 1e15 box lengths outside "
+                                              "the box", id));
+        }
         Particles& p = frame.snapshot.particles;
         p.add(box.wrap(r), radius, 1.0, static_cast<Species>(type - 1));
         p.inv_mass.back() = 1.0 / mass;
@@ -281,7 +290,12 @@ private:
 }  // namespace
 
 std::vector<DumpFrame> read_lammps_dump(const std::string& path, const DumpReadOptions& options) {
-    return DumpParser(path, options).frames();
+    return parse_lammps_dump(read_maybe_gzipped(path), path, options);
+}
+
+std::vector<DumpFrame> parse_lammps_dump(std::string text, const std::string& origin,
+                                         const DumpReadOptions& options) {
+    return DumpParser(std::move(text), origin, options).frames();
 }
 
 }  // namespace jamdem

@@ -33,4 +33,8 @@ struct DumpReadOptions {
 std::vector<DumpFrame> read_lammps_dump(const std::string& path,
                                         const DumpReadOptions& options = {});
 
+/// The same for the file's text (decompressed); `origin` names it in errors.
+std::vector<DumpFrame> parse_lammps_dump(std::string text, const std::string& origin,
+                                         const DumpReadOptions& options = {});
+
 }  // namespace jamdem

@@ -11,6 +11,8 @@ namespace jamdem {
 
 namespace {
 
+constexpr double kMaxCells = 1 << 24;  // 128 MiB of cell offsets
+
 // Cells of one axis that a reach [x - reach, x + reach] overlaps, each distinct cell once.
 struct AxisRange {
     int first = 0;
@@ -63,8 +65,16 @@ void HierarchicalGrid::bin(const Particles& particles, const PeriodicBox& box, d
     const double lengths[3] = {box.lengths().x, box.lengths().y, box.lengths().z};
     for (auto& level : levels_) {
         const double min_cell = 2.0 * level.max_radius + skin;
+        // At most kMaxCells cells over all levels: a box vastly wider than its spheres (a
+        // dilute or hostile packing) gets coarser cells instead of an unbounded grid. Every
+        // box below that bound keeps its cells of side ≥ 2 r_max + skin.
+        double cells[3];
+        for (int a = 0; a < 3; ++a) cells[a] = std::max(1.0, std::floor(lengths[a] / min_cell));
+        const double total = cells[0] * cells[1] * cells[2];
+        const double budget = kMaxCells / static_cast<double>(levels_.size());
+        const double shrink = total > budget ? std::cbrt(budget / total) : 1.0;
         for (int a = 0; a < 3; ++a) {
-            level.cells[a] = std::max(1, static_cast<int>(lengths[a] / min_cell));
+            level.cells[a] = static_cast<int>(std::max(1.0, std::floor(cells[a] * shrink)));
             level.cell_size[a] = lengths[a] / level.cells[a];
         }
         const auto n_cells = static_cast<std::size_t>(level.cells[0]) * level.cells[1] *

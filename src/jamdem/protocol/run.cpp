@@ -534,6 +534,18 @@ void Driver::load_checkpoint() {
     SimulationState st;
     checkpoint_fields(r, st, cursor_, timeseries_, states_);
     if (!r.at_end()) throw InputError(origin + ": trailing data; delete it to start afresh");
+    // Lengths were checked against the bytes; the arrays must also describe this run's particles.
+    const Particles& p = st.particles;
+    const std::size_t n = resolved_.large + resolved_.small;
+    bool consistent = p.position.size() == n;
+    for (std::size_t size : {p.velocity.size(), p.force.size(), p.radius.size(),
+                             p.inv_mass.size(), p.species.size(), p.tag.size()}) {
+        consistent = consistent && size == n;
+    }
+    for (Species s : p.species) consistent = consistent && s < resolved_.species_mass.size();
+    if (!consistent) {
+        throw InputError(origin + ": truncated or corrupt; delete it to start the run afresh");
+    }
     session_wall_at_load_ = cursor_.wall_seconds;
     sim_.emplace(std::move(st), resolved_.model, params());
     last_report_step_ = sim_->step_count();
