@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Sixteen kinds of hostile input, each one line naming the key or file and exit code 2, with
 # nothing written: non-finite and out-of-range values, unknown keys, a seed beyond 64 bits, an
-# unstable time step, random bytes, truncated files, NaN coordinates, negative radii.
+# unstable time step, random bytes, truncated files, NaN coordinates, negative radii; and a
+# checkpoint whose arrays do not fit its run.
 source "$(dirname "$0")/common.sh" "$@"
+configs=$(cd "$(dirname "$0")/../../configs" && pwd)
 data=$(cd "$(dirname "$0")/../data" && pwd)
 
 bad() {  # bad PATTERN -- ARGS...: exit 2, one line matching PATTERN, no output directory
@@ -45,5 +47,28 @@ sed '12s/^[^ ]*/-0.0015/' "$data/lammps_scaled.dump" >"$work/negative.dump"
 bad "negative.dump:12" -- analyze "$work/negative.dump"
 sed 's/^2 2 0.0015 /2 2 -0.0015 /' "$data/three_spheres.data" >"$work/negative.data"
 bad "negative.data" -- analyze "$work/negative.data"
+
+# A checkpoint whose lengths fit its bytes but whose particles do not fit the run: a species
+# index beyond the run's two (the first particle's byte of the species array).
+"$jamdem" run -q "$configs/quickstart.toml" --set system.particles=300 --set protocol.phi_end=0.62 \
+    -o "$work/corrupt" >/dev/null || fail "the run to corrupt failed"
+/usr/bin/python3 - "$work/corrupt/checkpoint.bin" <<'PY'
+import struct, sys
+path = sys.argv[1]
+b = bytearray(open(path, "rb").read())
+u64 = lambda at: struct.unpack_from("<Q", b, at)[0]
+at = 8                                  # magic
+at += 8 + u64(at)                       # config text
+at += 56 + 8 + 8 + 72                   # cursor, step count, strain rate, box
+for size in (24, 24, 24, 8, 8):         # position, velocity, force, radius, inverse mass
+    at += 8 + size * u64(at)
+assert u64(at) == 300, u64(at)          # the species array
+b[at + 8] = 7
+open(path, "wb").write(b)
+PY
+out=$("$jamdem" run -q "$configs/quickstart.toml" --set system.particles=300 \
+      --set protocol.phi_end=0.62 -o "$work/corrupt" 2>&1 >/dev/null); rc=$?
+[ "$rc" -eq 2 ] && grep -q "checkpoint.bin: truncated or corrupt" <<<"$out" \
+    && echo "ok: inconsistent checkpoint -> $out" || fail "inconsistent checkpoint: rc $rc: $out"
 
 finish
