@@ -489,6 +489,10 @@ PYBIND11_MODULE(_jamdem, m) {
             PyErr_SetString(PyExc_ValueError, x.what());
         } catch (const SimulationError& x) {
             simulation_error(x.what());
+        } catch (const IoError& x) {
+            PyErr_SetString(PyExc_OSError, x.what());
+        } catch (const BusyError& x) {
+            PyErr_SetString(PyExc_BlockingIOError, x.what());
         }
     });
 

@@ -1,18 +1,29 @@
 find_package(GTest CONFIG REQUIRED)
 include(GoogleTest)
 
-add_executable(jamdem_tests
-  physics/collision_test.cpp
-  physics/conservation_test.cpp
-  physics/derivative_test.cpp
-  physics/fire_test.cpp
-  protocol/adaptive_test.cpp
-  protocol/run_test.cpp
+# One GoogleTest binary per tier, each discovered test labelled with its tier:
+#   unit      pieces alone (grid, lists, readers, analysis, threads): the fast tier, ctest -L unit
+#   physics   the engine against closed forms, conservation laws and itself across threads
+#   protocol  whole runs that jam
+# The script tests carry cli, python and slow; fuzz targets (tests/fuzz) carry fuzz. The unit
+# tests whose code path depends on the scheduler's timing (threads put to sleep, more threads
+# than cores) carry timing instead of unit.
+function(jamdem_gtest target)
+  add_executable(${target} ${ARGN})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE
+    JAMDEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_link_libraries(${target} PRIVATE jamdem::jamdem jamdem_flags GTest::gtest_main)
+endfunction()
+
+set(timing_tests "ThreadTeam.ThreadsWakeFromSleep*:ThreadTeam.TeamsOnMoreThreadsThanCores*")
+jamdem_gtest(jamdem_unit_tests
   unit/analysis_test.cpp
   unit/config_test.cpp
-  unit/determinism_test.cpp
   unit/flush_denormals_test.cpp
   unit/force_schedule_test.cpp
+  unit/fuzz_findings_test.cpp
+  fuzz/targets.cpp
   unit/hgrid_test.cpp
   unit/initial_packing_test.cpp
   unit/lammps_data_test.cpp
@@ -20,11 +31,25 @@ add_executable(jamdem_tests
   unit/regime_test.cpp
   unit/thread_team_test.cpp
 )
-target_include_directories(jamdem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(jamdem_tests PRIVATE
-  JAMDEM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_link_libraries(jamdem_tests PRIVATE jamdem::jamdem jamdem_flags GTest::gtest_main)
-gtest_discover_tests(jamdem_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(jamdem_unit_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${timing_tests}"
+  PROPERTIES LABELS unit)
+gtest_discover_tests(jamdem_unit_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${timing_tests}"
+  PROPERTIES LABELS timing)
+
+jamdem_gtest(jamdem_physics_tests
+  physics/collision_test.cpp
+  physics/conservation_test.cpp
+  physics/derivative_test.cpp
+  physics/determinism_test.cpp
+  physics/fire_test.cpp
+)
+gtest_discover_tests(jamdem_physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS physics)
+
+jamdem_gtest(jamdem_protocol_tests
+  protocol/adaptive_test.cpp
+  protocol/run_test.cpp
+)
+gtest_discover_tests(jamdem_protocol_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS protocol)
 
 # The CLI as a user meets it: exit codes and one-line errors.
 add_test(NAME cli.errors_and_exit_codes
@@ -33,6 +58,20 @@ add_test(NAME cli.errors_and_exit_codes
 # jamdem run: bad configs, kill and resume.
 add_test(NAME cli.run_errors_and_resume
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_test.sh $<TARGET_FILE:jamdem>
+          ${PROJECT_SOURCE_DIR}/configs)
+
+# Sixteen kinds of hostile input: exit code 2, one line, nothing written.
+add_test(NAME cli.bad_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh $<TARGET_FILE:jamdem>)
+
+# I/O failures: exit code 4 naming the file and the reason; a full disk; permissions.
+add_test(NAME cli.io_errors
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/io_errors_test.sh $<TARGET_FILE:jamdem>
+          ${PROJECT_SOURCE_DIR}/configs)
+
+# Two processes on one run or sweep directory: the lock.
+add_test(NAME cli.locked_directories
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lock_test.sh $<TARGET_FILE:jamdem>
           ${PROJECT_SOURCE_DIR}/configs)
 
 # Every example in configs/ runs (shrunk by overrides to seconds).
@@ -116,3 +155,17 @@ add_test(NAME cli.config_doc_table
 add_test(NAME source.include_layers
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/source/include_layers_test.py
           ${PROJECT_SOURCE_DIR})
+# Labels of the script tests by name: cli.* and python.*; the LAMMPS twin is a physics check.
+get_property(script_tests DIRECTORY PROPERTY TESTS)
+foreach(t IN LISTS script_tests)
+  if(t MATCHES "^cli\\.")
+    set_tests_properties(${t} PROPERTIES LABELS cli)
+  elseif(t MATCHES "^python\\.")
+    set_tests_properties(${t} PROPERTIES LABELS python)
+  elseif(t MATCHES "^lammps\\.")
+    set_tests_properties(${t} PROPERTIES LABELS physics)
+  elseif(t MATCHES "^(install|source)\\.")
+    string(REGEX REPLACE "\\..*" "" label ${t})
+    set_tests_properties(${t} PROPERTIES LABELS ${label})
+  endif()
+endforeach()

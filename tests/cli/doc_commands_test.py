@@ -78,6 +78,12 @@ EXEMPT = {
         "below, shrunk",
     "bash scripts/test.sh": "the test suite itself: CI runs it (.ci/run)",
     "bash scripts/build.sh": "the build that made the binary under test",
+    "bash scripts/setup.sh fuzz": "installs packages (clang-14, libclang-rt-14-dev)",
+    "cmake --preset fuzz -G Ninja && cmake --build --preset fuzz && ctest --preset fuzz":
+        "a clang build and 6 minutes of fuzzing (label fuzz, not in the default suite)",
+    "ctest --preset fuzz": "the fuzz label: 60 s a target, in the fuzz build",
+    "ctest --preset release": "the suite that runs this test",
+    "cmake --install": "install.consumer installs into a temporary prefix and uses it",
     "cmake --install build/release": "installs into /usr/local; install.consumer installs into "
         "a temporary prefix and uses it",
     "c++ -O2 app.cpp $(pkg-config --cflags --libs --static jamdem)":

@@ -47,9 +47,9 @@ find "$work/committed/points" -name snapshots -type d -prune -exec rm -rf {} +
 sleep 1
 touch "$work/before"
 "$jamdem" sweep "${args[@]}" -j 1 -o "$work/committed" >/dev/null || fail "sweep on the kept files failed"
-[ -z "$(find "$work/committed/points" -newer "$work/before" -type f)" ] \
-    && echo "ok: a results tree without checkpoints is complete: nothing recomputed" \
-    || fail "a kept point was recomputed: $(find "$work/committed/points" -newer "$work/before" -type f | head -3)"
+newer() { find "$work/committed/points" -newer "$work/before" -type f ! -name jamdem.lock; }
+[ -z "$(newer)" ] && echo "ok: a results tree without checkpoints is complete: nothing recomputed" \
+    || fail "a kept point was recomputed: $(newer | head -3)"
 cmp -s <(table "$work/serial/points.csv") <(table "$work/committed/points.csv") \
     && echo "ok: its tables equal the straight sweep's" || fail "tables from the kept files differ"
 

@@ -191,9 +191,9 @@ def test_integer_positions_are_accepted():
     assert p.phi == pytest.approx(2 * 4 / 3 * math.pi * 0.5 ** 3 / 216)
 
 
-def test_a_box_too_small_is_the_cli_message():
-    p = jamdem.Packing(POS, [0.3, 0.3], BOX)
-    with pytest.raises(ValueError, match="is too small: each side must exceed"):
+def test_a_box_narrower_than_a_sphere_is_the_cli_message():
+    p = jamdem.Packing(POS, [0.6, 0.3], BOX)
+    with pytest.raises(ValueError, match="is below the largest diameter"):
         jamdem.analyze(p)
 
 

@@ -54,7 +54,8 @@ struct StateAnalysis {
     std::vector<std::uint8_t> rattler;      // per particle: 1 for a rattler, 0 in the network
 };
 
-/// Measures one state. Throws InputError when the box is too small for the neighbor grid.
+/// Measures one state. Throws InputError when a box side is below the largest diameter or two
+/// particles coincide (contacts.hpp).
 StateAnalysis analyze_state(const Snapshot& snapshot, const ContactModel& model,
                             const StateAnalysisOptions& options = {});
 

@@ -1,12 +1,16 @@
 #pragma once
-/// Error types of the three tiers (docs/ARCHITECTURE.md, "Errors"):
+/// Error types (docs/ARCHITECTURE.md, "Errors"); the CLI prints the one-line message and exits
+/// with the code given:
 /// - JAMDEM_ASSERT: a broken invariant, checked in debug builds only.
-/// - InputError: bad input found at the edge (config, CLI, files); the CLI prints the one-line
-///   message and exits with code 2. The message names the key or file and the allowed range.
-///   FileError, a kind of InputError, is a file that cannot be opened, read or written (the
-///   Python module raises OSError for it, ValueError for other input errors).
-/// - SimulationError: a run going wrong (NaN, deep overlap, blow-up); names particle, step, values
-///   and what to change. The CLI exits with code 3.
+/// - InputError (2): bad input found at the edge (config, CLI, input files). The message names
+///   the key or file and the allowed range. FileError, a kind of InputError, is an input file
+///   that cannot be opened or read (the Python module raises OSError for it, ValueError for
+///   other input errors).
+/// - SimulationError (3): a run going wrong (NaN, deep overlap, blow-up); names particle, step,
+///   values and what to change.
+/// - IoError (4): the operating system refused to write, rename, lock or list a file (disk
+///   full, permission denied); names the file and the system's reason (Python: OSError).
+/// - BusyError (5): a run directory is locked by another live process; names its PID and host.
 #include <cassert>
 #include <stdexcept>
 #include <string>
@@ -24,6 +28,14 @@ struct FileError : InputError {
 };
 
 struct SimulationError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct IoError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct BusyError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 

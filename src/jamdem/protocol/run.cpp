@@ -17,6 +17,7 @@
 #include "jamdem/io/analysis_report.hpp"
 #include "jamdem/io/binary.hpp"
 #include "jamdem/io/config.hpp"
+#include "jamdem/io/file_lock.hpp"
 #include "jamdem/io/lammps_data.hpp"
 #include "jamdem/io/snapshot_writer.hpp"
 #include "jamdem/io/text_file.hpp"
@@ -239,6 +240,7 @@ private:
     const std::function<void(const RunProgress&)>& report_;
     const std::function<bool()>& cancelled_;
     fs::path dir_;
+    std::optional<FileLock> lock_;  // on dir_/jamdem.lock, from prepare_directory() to the end
     int workers_ = 1;
     double min_radius_ = 0.0;
 
@@ -278,38 +280,67 @@ bool Driver::read_finished_run() {
 }
 
 void Driver::prepare_directory(RunOutcome& outcome) {
+    // The system's refusals (permissions, a file on the path) are IoErrors naming the reason;
+    // a directory that is no run of this configuration is an InputError. Every look inside is
+    // taken under the directory's lock, held until the run ends.
+    const std::string key = "output.directory = " + dir_.string();
     std::error_code ec;
+    const auto io_failed = [&](const char* what) {
+        return IoError(fmt::format("{}: cannot {} ({})", key, what, ec.message()));
+    };
+    const auto holds = [&](const std::string& name) {
+        const bool found = fs::exists(dir_ / name, ec);
+        if (ec) throw io_failed("inspect");
+        return found;
+    };
     const bool existed = fs::exists(dir_, ec);
-    if (existed && read_finished_run()) {
+    if (ec) throw io_failed("inspect");
+    if (existed && !fs::is_directory(dir_, ec)) {
+        throw InputError(key + ": exists and is not a directory; choose another directory");
+    }
+    fs::create_directories(dir_, ec);
+    if (ec) throw io_failed("create");
+    const bool had_lock_file = holds("jamdem.lock");
+    lock_.emplace(FileLock::try_acquire(path("jamdem.lock"), key));
+    const auto refuse = [&] {
+        lock_.reset();
+        if (!had_lock_file) fs::remove(dir_ / "jamdem.lock", ec);
+        return InputError(fmt::format("{}: exists and holds no resumable run of this "
+                                      "configuration; choose another directory", key));
+    };
+    if (read_finished_run()) {
         outcome.resumed = true;
         outcome.already_complete = true;
         return;
     }
-    if (existed && fs::exists(dir_ / "checkpoint.bin")) {
+    if (holds("checkpoint.bin")) {
         load_checkpoint();
         outcome.resumed = true;
         outcome.already_complete = cursor_.phase == Phase::done;
         return;
     }
-    if (existed && !fs::is_empty(dir_, ec)) {
+    if (holds("config.toml")) {
         // A run killed before its first checkpoint leaves only its config: start it again.
-        const bool same_run_unstarted =
-            fs::exists(dir_ / "config.toml") &&
-            same_run(read_maybe_gzipped(path("config.toml")), path("config.toml"), config_);
-        if (!same_run_unstarted) {
-            throw InputError(fmt::format("output.directory = {}: exists and holds no resumable "
-                                         "run of this configuration; choose another directory",
-                                         dir_.string()));
+        if (!same_run(read_maybe_gzipped(path("config.toml")), path("config.toml"), config_)) {
+            throw refuse();
         }
+    } else {
+        // Without a config, only what a run writes before it: the lock, snapshots/, temporaries.
+        for (fs::directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec)) {
+            const std::string name = it->path().filename().string();
+            if (name != "jamdem.lock" && name != "snapshots" &&
+                name.find(".tmp.") == std::string::npos) {
+                throw refuse();
+            }
+        }
+        if (ec) throw io_failed("list");
     }
     fs::create_directories(dir_ / "snapshots", ec);
-    if (ec) {
-        throw InputError(fmt::format("output.directory = {}: cannot create ({})", dir_.string(),
-                                     ec.message()));
-    }
+    if (ec) throw io_failed("create");
     try {
         write_atomically(path("config.toml"), to_toml(config_));
-    } catch (const InputError&) {
+    } catch (const IoError&) {
+        lock_.reset();
         if (!existed) fs::remove_all(dir_, ec);
         throw;
     }
@@ -699,6 +730,18 @@ void Driver::load_checkpoint() {
     SimulationState st;
     checkpoint_fields(r, st, cursor_, timeseries_, states_);
     if (!r.at_end()) throw InputError(origin + ": trailing data; delete it to start afresh");
+    // Lengths were checked against the bytes; the arrays must also describe this run's particles.
+    const Particles& p = st.particles;
+    const std::size_t n = resolved_.large + resolved_.small;
+    bool consistent = p.position.size() == n;
+    for (std::size_t size : {p.velocity.size(), p.force.size(), p.radius.size(),
+                             p.inv_mass.size(), p.species.size(), p.tag.size()}) {
+        consistent = consistent && size == n;
+    }
+    for (Species s : p.species) consistent = consistent && s < resolved_.species_mass.size();
+    if (!consistent) {
+        throw InputError(origin + ": truncated or corrupt; delete it to start the run afresh");
+    }
     session_wall_at_load_ = cursor_.wall_seconds;
     sim_.emplace(std::move(st), resolved_.model, params());
     last_report_step_ = sim_->step_count();
