@@ -36,20 +36,10 @@ Simulation vibrating_crystal(double dt) {
     const double radius = 1.5e-3;
     const double nearest = 2.0 * radius * 0.99;
     const double a = nearest * std::sqrt(2.0);
-    Particles p;
-    const Vec3 basis[4] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
-    for (int x = 0; x < cells; ++x) {
-        for (int y = 0; y < cells; ++y) {
-            for (int z = 0; z < cells; ++z) {
-                for (const Vec3& b : basis) {
-                    p.add((Vec3{double(x), double(y), double(z)} + b) * a, radius, 2000, 0);
-                }
-            }
-        }
-    }
+    Snapshot crystal = test::fcc_crystal(cells, a, radius);
+    Particles& p = crystal.particles;
     test::randomize_velocities(p, 0.3, 8);
-    const double side = a * cells;
-    return Simulation(std::move(p), PeriodicBox({side, side, side}),
+    return Simulation(std::move(p), crystal.box,
                       {LinearSpringDashpot{}, ContactTable(1, {1e5, 0.0})}, {dt, 0.0, 2e-4});
 }
 

@@ -36,24 +36,15 @@ TEST(Fire, PerturbedCompressedCrystalReturnsToItsLatticeEnergy) {
     const int cells = 3;
     const double nearest = 2.0 * kRadius * 0.99;  // every nearest-neighbour pair overlaps 1 %
     const double a = nearest * std::sqrt(2.0);
-    Particles p;
+    Snapshot crystal = test::fcc_crystal(cells, a, kRadius, {0.25, 0.25, 0.25});
+    Particles& p = crystal.particles;
     Rng rng(5);
-    const Vec3 basis[4] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
-    for (int x = 0; x < cells; ++x) {
-        for (int y = 0; y < cells; ++y) {
-            for (int z = 0; z < cells; ++z) {
-                for (const Vec3& b : basis) {
-                    const Vec3 jitter{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
-                    p.add((Vec3{double(x), double(y), double(z)} + b + Vec3{0.25, 0.25, 0.25}) * a +
-                              jitter * (0.002 * kRadius),
-                          kRadius, kDensity, 0);
-                }
-            }
-        }
+    for (Vec3& r : p.position) {
+        const Vec3 jitter{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
+        r = crystal.box.wrap(r + jitter * (0.002 * kRadius));
     }
     const std::size_t n = p.size();
-    const double side = a * cells;
-    Simulation sim(std::move(p), PeriodicBox({side, side, side}), damped_linear(),
+    Simulation sim(std::move(p), crystal.box, damped_linear(),
                    {md_time_step(kRadius), 1.0, 0.2 * kRadius});
     const MinimizeResult r = sim.minimize(tight(20000));
     ASSERT_TRUE(r.converged) << r.steps << " steps";

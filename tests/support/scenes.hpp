@@ -37,6 +37,24 @@ inline Snapshot random_system(std::size_t n, double size_ratio, double x_small, 
     return out;
 }
 
+/// An FCC crystal of cells³ × 4 spheres of one radius [m] and density 2000 kg/m³, lattice
+/// constant a [m], shifted by `shift` (in units of a) and wrapped into its cubic periodic box.
+inline Snapshot fcc_crystal(int cells, double a, double radius, Vec3 shift = {}) {
+    Snapshot s{{}, PeriodicBox({cells * a, cells * a, cells * a})};
+    const Vec3 basis[4] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+    for (int i = 0; i < cells; ++i) {
+        for (int j = 0; j < cells; ++j) {
+            for (int k = 0; k < cells; ++k) {
+                for (const Vec3& b : basis) {
+                    const Vec3 r = (Vec3{double(i), double(j), double(k)} + b + shift) * a;
+                    s.particles.add(s.box.wrap(r), radius, 2000.0, 0);
+                }
+            }
+        }
+    }
+    return s;
+}
+
 /// Velocities with components uniform in [−speed, speed].
 inline void randomize_velocities(Particles& p, double speed, std::uint64_t seed) {
     Rng rng(seed);

@@ -23,20 +23,8 @@ ContactModel paper_model() { return make_contact_model(Material{}, {1.0, 1.0, 1.
 // FCC crystal of cells³ × 4 spheres, lattice constant a [m], radius a/(2√2) (1 + compression):
 // every sphere overlaps its 12 nearest neighbours and no other.
 Snapshot fcc(int cells, double a, double compression) {
-    const double radius = a / (2.0 * std::numbers::sqrt2) * (1.0 + compression);
-    Snapshot s{{}, PeriodicBox({cells * a, cells * a, cells * a})};
-    const Vec3 basis[4] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
-    for (int i = 0; i < cells; ++i) {
-        for (int j = 0; j < cells; ++j) {
-            for (int k = 0; k < cells; ++k) {
-                for (const Vec3& b : basis) {
-                    const Vec3 r = (Vec3{double(i), double(j), double(k)} + b) * a;
-                    s.particles.add(s.box.wrap(r + Vec3{0.1, 0.2, 0.3} * a), radius, 2000.0, 0);
-                }
-            }
-        }
-    }
-    return s;
+    return test::fcc_crystal(cells, a, a / (2.0 * std::numbers::sqrt2) * (1.0 + compression),
+                             {0.1, 0.2, 0.3});
 }
 
 // Six large spheres on the vertices of an octahedron (each touches its 4 non-opposite

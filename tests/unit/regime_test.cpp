@@ -67,8 +67,12 @@ TEST(Regime, TimeStepCheckRefusesUnstableSteps) {
     EXPECT_NO_THROW(check_time_step(default_time_step(rows), rows, "time_step"));
     EXPECT_THROW(check_time_step(1.01 * limit, rows, "time_step"), InputError);
     EXPECT_THROW(check_time_step(-1e-9, rows, "time_step"), InputError);
+    // 1e-6 s is above the δ = 0.15 limit (the small-small contact time is ~1e-6 s): refused,
+    // with a message naming the key.
+    ASSERT_GT(1e-6, limit);
     try {
         check_time_step(1e-6, rows, "dynamics.time_step");
+        FAIL() << "a time step above the stability limit was accepted";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("dynamics.time_step"), std::string::npos);
     }
