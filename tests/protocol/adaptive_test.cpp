@@ -195,28 +195,5 @@ TEST_F(Adaptive, CheckpointOfAnotherFormatIsRefused) {
     }
 }
 
-TEST(Config, CoarseDeltaPhiIsAMultipleOfDeltaPhiOnAQuasistaticBranch) {
-    auto message = [](const std::string& text) {
-        try {
-            parse_config(text, "bad.toml");
-        } catch (const InputError& e) {
-            return std::string(e.what());
-        }
-        return std::string("no error");
-    };
-    EXPECT_NE(message("[protocol]\nkind = \"quasistatic\"\ndelta_phi = 0.002\ncoarse_delta_phi = 0.005\n")
-                  .find("protocol.coarse_delta_phi = 0.005 must be 0 or a multiple ≥ 2 of "
-                        "protocol.delta_phi = 0.002"),
-              std::string::npos);
-    EXPECT_NE(message("[protocol]\ndelta_phi = 0.002\ncoarse_delta_phi = 0.01\n")
-                  .find("protocol.coarse_delta_phi needs protocol.kind = \"quasistatic\""),
-              std::string::npos);
-    EXPECT_EQ(message("[protocol]\nkind = \"quasistatic\"\ndelta_phi = 0.002\ncoarse_delta_phi = 0.01\n"),
-              "no error");
-    EXPECT_NE(message("[protocol]\ncompression_force_ratio = 1\n")
-                  .find("protocol.compression_force_ratio = 1 is outside the allowed range [0, 1)"),
-              std::string::npos);
-}
-
 }  // namespace
 }  // namespace jamdem

@@ -149,6 +149,19 @@ TEST(Config, ErrorsNameTheKeyAndRange) {
     EXPECT_NE(message("[materials]\n").find("[materials] is not a known section"),
               std::string::npos);
     EXPECT_NE(message("[system\n").find("bad.toml:1"), std::string::npos);
+    // Adaptive decompression: a coarse spacing that is a multiple of delta_phi, quasistatic only.
+    EXPECT_NE(message("[protocol]\nkind = \"quasistatic\"\ndelta_phi = 0.002\ncoarse_delta_phi = 0.005\n")
+                  .find("protocol.coarse_delta_phi = 0.005 must be 0 or a multiple ≥ 2 of "
+                        "protocol.delta_phi = 0.002"),
+              std::string::npos);
+    EXPECT_NE(message("[protocol]\ndelta_phi = 0.002\ncoarse_delta_phi = 0.01\n")
+                  .find("protocol.coarse_delta_phi needs protocol.kind = \"quasistatic\""),
+              std::string::npos);
+    EXPECT_EQ(message("[protocol]\nkind = \"quasistatic\"\ndelta_phi = 0.002\ncoarse_delta_phi = 0.01\n"),
+              "no error");
+    EXPECT_NE(message("[protocol]\ncompression_force_ratio = 1\n")
+                  .find("protocol.compression_force_ratio = 1 is outside the allowed range [0, 1)"),
+              std::string::npos);
 }
 
 TEST(Config, UnstableTimeStepIsRefusedAtResolution) {
