@@ -141,6 +141,11 @@ if(TARGET _jamdem)
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;JAMDEM_CLI=$<TARGET_FILE:jamdem>")
   endforeach()
 endif()
+# The committed results (results/paper) read back as complete for the sweep files that made them.
+add_test(NAME cli.committed_results
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/committed_results_test.sh $<TARGET_FILE:jamdem>
+          ${PROJECT_SOURCE_DIR})
+
 # Every shell command in README.md and docs/ runs (shrunk) or is on the test's exemption list.
 add_test(NAME cli.doc_commands
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/doc_commands_test.py

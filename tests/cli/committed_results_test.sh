@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The committed results are complete for the sweep files that made them: every finished point
+# of results/paper (and its onset sweep) is read back by `jamdem sweep` of its config file
+# without computing anything, whatever changed in the code since (the config's printer, keys
+# added with their defaults). Usage: committed_results_test.sh JAMDEM REPO_ROOT
+source "$(dirname "$0")/common.sh" "$1"
+repo=$2
+checked=0
+for pair in "results/paper configs/paper_sweep.toml" "results/paper/onset configs/paper_onset_sweep.toml"; do
+    set -- $pair
+    tree=$repo/$1 config=$repo/$2
+    [ -d "$tree/points" ] || continue
+    copy="$work/$(echo "$1" | tr / _)"
+    mkdir -p "$copy"
+    cp -r "$tree/points" "$copy/"
+    touch "$work/before"
+    for summary in "$copy"/points/*/summary.json; do
+        [ -e "$summary" ] || continue
+        point=$(/usr/bin/python3 -c 'import json, sys
+j = json.load(open(sys.argv[1]))
+print(j["system"]["size_ratio"], j["system"]["x_small_requested"], j["seed"])' "$summary")
+        read -r delta x seed <<<"$point"
+        out=$("$jamdem" sweep -q "$config" -o "$copy" --set "sweep.size_ratios=[$delta]" \
+              --set "sweep.x_small=[$x]" --set "sweep.seeds=[$seed]" 2>&1) \
+            || fail "$1: point δ = $delta, X_S = $x, seed $seed: sweep failed: $out"
+        checked=$((checked + 1))
+    done
+    changed=$(find "$copy/points" -newer "$work/before" -type f ! -name jamdem.lock | head -3)
+    [ -z "$changed" ] && echo "ok: $1: every finished point reads back complete" \
+        || fail "$1: points were computed again: $changed"
+done
+echo "ok: $checked committed points checked"
+finish
