@@ -141,6 +141,11 @@ if(TARGET _jamdem)
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;JAMDEM_CLI=$<TARGET_FILE:jamdem>")
   endforeach()
 endif()
+# Golden regression: short runs whose states.csv and timeseries.csv hash to committed values.
+add_test(NAME cli.golden
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden_test.sh $<TARGET_FILE:jamdem>
+          ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_SOURCE_DIR}/data/golden)
+
 # The committed results (results/paper) read back as complete for the sweep files that made them.
 add_test(NAME cli.committed_results
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/committed_results_test.sh $<TARGET_FILE:jamdem>

@@ -78,6 +78,8 @@ EXEMPT = {
         "below, shrunk",
     "bash scripts/test.sh": "the test suite itself: CI runs it (.ci/run)",
     "bash scripts/build.sh": "the build that made the binary under test",
+    "bash tests/cli/golden_test.sh build/release/apps/jamdem/jamdem configs tests/data/golden --update":
+        "rewrites the golden files, for a deliberate change of results; cli.golden runs the check",
     "bash scripts/setup.sh fuzz": "installs packages (clang-14, libclang-rt-14-dev)",
     "cmake --preset fuzz -G Ninja && cmake --build --preset fuzz && ctest --preset fuzz":
         "a clang build and 6 minutes of fuzzing (label fuzz, not in the default suite)",
