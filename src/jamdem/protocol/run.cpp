@@ -215,6 +215,9 @@ private:
     /// `above` to `upper` (if any) by protocol.refine_slope_change.
     bool changes(const StaticState& upper, const StaticState& lower, const StaticState* above) const;
     const StaticState* state_at(std::uint64_t m) const;  // the state with index m, if any
+    // N, without Simulation::particles(): that settles a pending kick and gathers the threads'
+    // copies, which count_steps() must not do at every MD step.
+    std::uint64_t particle_count() const { return resolved_.large + resolved_.small; }
     /// Adds steps × N force evaluations to the current phase.
     void count_steps(std::uint64_t steps);
     /// What a static state is: the analysis of the relaxed `relaxed` (and its snapshot files).
@@ -403,7 +406,7 @@ void Driver::advance_schedule() {
 }
 
 void Driver::count_steps(std::uint64_t steps) {
-    const std::uint64_t evaluations = steps * sim_->particles().size();
+    const std::uint64_t evaluations = steps * particle_count();
     switch (cursor_.phase) {
         case Phase::compress: cursor_.compression_evaluations += evaluations; break;
         case Phase::relax_max: cursor_.relaxation_evaluations += evaluations; break;
@@ -603,7 +606,7 @@ void Driver::take_oldest_pending() {
     states_.push_back(oldest.state.get());
     if (oldest.relaxed_on_worker) {
         cursor_.decompression_evaluations +=
-            states_.back().relaxation_steps * sim_->particles().size();
+            states_.back().relaxation_steps * particle_count();
     }
     pending_.pop_front();
 }
