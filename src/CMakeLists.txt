@@ -30,8 +30,14 @@ add_library(jamdem_core
   jamdem/neighbor/spatial_order.cpp
   jamdem/neighbor/verlet_list.cpp
   jamdem/protocol/bidisperse.cpp
+  jamdem/protocol/checkpoint.cpp
+  jamdem/protocol/health.cpp
   jamdem/protocol/relaxation.cpp
+  jamdem/protocol/resolved_run.cpp
   jamdem/protocol/run.cpp
+  jamdem/protocol/run_directory.cpp
+  jamdem/protocol/schedule.cpp
+  jamdem/protocol/state_sampler.cpp
   jamdem/protocol/static_state.cpp
   jamdem/protocol/sweep.cpp
   jamdem/state/initial_packing.cpp

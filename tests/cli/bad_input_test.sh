@@ -60,7 +60,10 @@ b = bytearray(open(path, "rb").read())
 u64 = lambda at: struct.unpack_from("<Q", b, at)[0]
 at = 8                                  # magic
 at += 8 + u64(at)                       # config text
-at += 88 + 8 + 8 + 8 + 72               # cursor, step count, strain rate, solid volume, box
+at += 8 + u64(at)                       # protocol block: name,
+at += 8                                 # version,
+at += 8 + u64(at)                       # bytes (checkpoint format 3)
+at += 8 + 8 + 8 + 72                    # step count, strain rate, solid volume, box
 for size in (24, 24, 24, 8, 8):         # position, velocity, force, radius, inverse mass
     at += 8 + size * u64(at)
 assert u64(at) == 300, u64(at)          # the species array

@@ -8,12 +8,12 @@
 
 #include "jamdem/analysis/state_analysis.hpp"
 #include "jamdem/core/error.hpp"
-#include "jamdem/io/binary.hpp"
 #include "jamdem/io/config.hpp"
 #include "jamdem/io/lammps_data.hpp"
 #include "jamdem/io/lammps_dump.hpp"
 #include "jamdem/io/packing_checks.hpp"
 #include "jamdem/protocol/bidisperse.hpp"
+#include "jamdem/protocol/checkpoint.hpp"
 #include "jamdem/protocol/run.hpp"
 #include "jamdem/protocol/static_state.hpp"
 #include "jamdem/protocol/sweep.hpp"
@@ -80,51 +80,18 @@ void lammps_data(const std::uint8_t* data, std::size_t size) {
     }
 }
 
-// The checkpoint's field types in its order (protocol/run.cpp, checkpoint_fields): magic,
-// config text, the cursor (raw bytes), step count, strain rate, solid volume, box, the particle
-// arrays, the time series and the static states. Nothing may be allocated beyond the bytes given.
+// The checkpoint reader (protocol/checkpoint.cpp, formats 3 and 2) on any bytes: it throws
+// InputError or returns what it read, and allocates nothing beyond the bytes given.
 void checkpoint(const std::uint8_t* data, std::size_t size) {
-    struct CursorBytes {
-        std::uint32_t phase;
-        std::uint64_t counts[2];
-        double logs[2];
-        std::uint64_t segment;
-        double wall;
-        std::uint64_t evaluations[4];
-    };
     try {
-        BinaryReader r(text(data, size), "checkpoint.bin");
-        std::uint64_t magic = 0, steps = 0;
-        std::string config, timeseries;
-        CursorBytes cursor{};
-        double strain_rate = 0.0, solid_volume = 0.0;
-        PeriodicBox box;
-        std::vector<Vec3> position, velocity, force;
-        std::vector<double> radius, inv_mass;
-        std::vector<Species> species;
-        std::vector<Index> tag;
-        std::vector<StaticState> states;
-        r.field(magic);
-        r.field(config);
-        r.field(cursor);
-        r.field(steps);
-        r.field(strain_rate);
-        r.field(solid_volume);
-        r.field(box);
-        r.field(position);
-        r.field(velocity);
-        r.field(force);
-        r.field(radius);
-        r.field(inv_mass);
-        r.field(species);
-        r.field(tag);
-        r.field(timeseries);
-        r.field(states);
+        const Checkpoint c = decode_checkpoint(text(data, size), "checkpoint.bin");
+        const Particles& p = c.simulation.particles;
         const std::size_t allocated =
-            config.size() + timeseries.size() +
-            (position.size() + velocity.size() + force.size()) * sizeof(Vec3) +
-            (radius.size() + inv_mass.size()) * sizeof(double) + species.size() +
-            tag.size() * sizeof(Index) + states.size() * sizeof(StaticState);
+            c.config.size() + c.protocol.name.size() + c.protocol.bytes.size() +
+            c.timeseries.size() +
+            (p.position.size() + p.velocity.size() + p.force.size()) * sizeof(Vec3) +
+            (p.radius.size() + p.inv_mass.size()) * sizeof(double) + p.species.size() +
+            p.tag.size() * sizeof(Index) + c.states.size() * sizeof(StaticState);
         if (allocated > size) throw std::logic_error("checkpoint reader allocated past its input");
     } catch (const InputError&) {
     }

@@ -176,7 +176,7 @@ TEST_F(Adaptive, FinishedRunIsRecognisedFromItsKeptFiles) {
     EXPECT_THROW(execute_run(small_branch(dir, {"system.seed=3"})), InputError);
 }
 
-// A checkpoint of another format is refused with a message naming both formats.
+// A checkpoint of an older format is refused with a message naming the formats.
 TEST_F(Adaptive, CheckpointOfAnotherFormatIsRefused) {
     const fs::path dir = root_ / "old_format";
     fs::copy(root_ / "uniform", dir, fs::copy_options::recursive);
@@ -189,7 +189,8 @@ TEST_F(Adaptive, CheckpointOfAnotherFormatIsRefused) {
         execute_run(small_branch(dir));
         FAIL() << "an old checkpoint was read";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("checkpoint format 1 (this jamdem reads format 2)"),
+        EXPECT_NE(std::string(e.what()).find("written by an older jamdem (checkpoint format 1; "
+                                             "this jamdem reads formats 2 and 3)"),
                   std::string::npos)
             << e.what();
     }

@@ -16,26 +16,10 @@
 #include <vector>
 
 #include "jamdem/config/run_config.hpp"
-#include "jamdem/contact/regime.hpp"
+#include "jamdem/protocol/resolved_run.hpp"
 #include "jamdem/protocol/static_state.hpp"
 
 namespace jamdem {
-
-/// Quantities derived once from a RunConfig (checked: throws InputError).
-struct ResolvedRun {
-    std::size_t large = 0;
-    std::size_t small = 0;
-    double x_small = 0.0;            // realised after rounding
-    std::vector<double> species_mass;
-    ContactModel model;
-    std::vector<PairRegime> regimes;
-    double time_step = 0.0;          // [s]
-    double skin = 0.0;               // [m]
-    double reference_contact_time = 0.0;  // t_c of the pair of the largest species present [s]
-    double energy_scale = 0.0;       // k_n d_L² [J]
-};
-
-ResolvedRun resolve_run(const RunConfig& config);
 
 /// What a progress line shows.
 struct RunProgress {

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <sstream>
 
@@ -9,9 +10,47 @@
 
 namespace jamdem {
 
+StaticState static_state(const StateAnalysis& a, std::uint64_t index, std::uint64_t branch_step,
+                         const RelaxationResult& r) {
+    StaticState s;
+    s.index = index;
+    s.branch_step = branch_step;
+    s.phi = a.phi;
+    s.pressure = a.pressure;
+    s.pressure_scaled = a.pressure_dimensionless;
+    s.kinetic_energy = a.kinetic_energy;
+    s.potential_energy = a.potential_energy;
+    s.contacts = a.contacts;
+    s.z = a.by_species.z_total();
+    const bool two = a.by_species.count > 1;
+    s.z_ll = a.by_species.z(0, 0);
+    s.z_ls = two ? a.by_species.z(0, 1) : 0.0;
+    s.z_sl = two ? a.by_species.z(1, 0) : 0.0;
+    s.z_ss = two ? a.by_species.z(1, 1) : 0.0;
+    s.z_mix = a.by_species.z_mix();
+    s.n_large = a.network[0].fraction;
+    s.n_small = two ? a.network[1].fraction : 0.0;
+    s.z_network = a.z_network;
+    s.rattlers = a.rattlers;
+    s.max_relative_overlap = a.max_relative_overlap;
+    s.relaxation_steps = r.steps;
+    s.converged = r.converged;
+    return s;
+}
+
 BranchState branch_state(const StaticState& s, bool large_present) {
     return {s.phi, large_present ? s.n_large : s.n_small, s.n_small, s.z_network,
             s.pressure_scaled};
+}
+
+BranchAnalysis analyze_static_states(const std::vector<StaticState>& states, std::size_t large,
+                                     std::size_t small) {
+    std::vector<BranchState> b;
+    for (const auto& s : states) b.push_back(branch_state(s, large > 0));
+    std::sort(b.begin(), b.end(), [](const auto& x, const auto& y) { return x.phi < y.phi; });
+    BranchOptions options;
+    options.small_particles = small;
+    return analyze_branch(b, options);
 }
 
 std::string static_state_csv_header() {

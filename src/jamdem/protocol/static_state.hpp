@@ -6,7 +6,9 @@
 #include <type_traits>
 #include <vector>
 
+#include "jamdem/analysis/jamming.hpp"
 #include "jamdem/analysis/state_analysis.hpp"
+#include "jamdem/protocol/relaxation.hpp"
 
 namespace jamdem {
 
@@ -32,9 +34,18 @@ struct StaticState {
 };
 static_assert(std::is_trivially_copyable_v<StaticState>);
 
+/// The one way a static state is made: from the analysis `a` of a state relaxed by `r`, taken
+/// as state `index` of the branch at its step `branch_step`.
+StaticState static_state(const StateAnalysis& a, std::uint64_t index, std::uint64_t branch_step,
+                         const RelaxationResult& r);
+
 /// The branch analysis' view of a state. Without large particles (X_S = 1) the small ones
 /// carry the network, so n_S stands in for n_L.
 BranchState branch_state(const StaticState& s, bool large_present);
+
+/// φ_J, φ_J^c, ... of `states` (any order) of a run of `large` and `small` spheres.
+BranchAnalysis analyze_static_states(const std::vector<StaticState>& states, std::size_t large,
+                                     std::size_t small);
 
 /// The CSV header and one row (full precision).
 std::string static_state_csv_header();
