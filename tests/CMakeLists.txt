@@ -48,6 +48,7 @@ gtest_discover_tests(jamdem_physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS
 jamdem_gtest(jamdem_protocol_tests
   protocol/adaptive_test.cpp
   protocol/run_test.cpp
+  protocol/toy_protocol_test.cpp
 )
 gtest_discover_tests(jamdem_protocol_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS protocol)
 
