@@ -147,6 +147,12 @@ add_test(NAME cli.golden
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden_test.sh $<TARGET_FILE:jamdem>
           ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_SOURCE_DIR}/data/golden)
 
+# Run directories of the jamdem before checkpoint format 3: a killed one resumes, a finished
+# one is reported complete.
+add_test(NAME cli.format2_directories
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compat_test.sh $<TARGET_FILE:jamdem>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/compat)
+
 # The committed results (results/paper) read back as complete for the sweep files that made them.
 add_test(NAME cli.committed_results
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/committed_results_test.sh $<TARGET_FILE:jamdem>
