@@ -11,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <atomic>
 #include <barrier>
 #include <chrono>
 #include <cstdlib>
@@ -74,9 +75,14 @@ Snapshot tiled(const Snapshot& s, int k) {
     return out;
 }
 
-Simulation peer_case(char name, double size_ratio, int threads = 1, int tiles = 1) {
+Simulation peer_case(char name, double size_ratio, int threads = 1, int tiles = 1,
+                     Exchange exchange = Exchange::automatic) {
     const Snapshot s = read_lammps_data(peer_data_dir() + "/lammps_" + name + ".data.gz");
-    return paper_simulation(tiled(s, tiles), size_ratio, threads);
+    Simulation sim = paper_simulation(tiled(s, tiles), size_ratio, threads);
+    if (exchange == Exchange::automatic) return sim;
+    SimulationParams params = sim.params();
+    params.exchange = exchange;
+    return Simulation(sim.state(), sim.model(), params);
 }
 
 // N = 6000 spheres at δ, X_S = 0.3 (δ = 1: one species), jammed: φ = 0.80, or 0.86 at δ = 0.1,
@@ -259,6 +265,51 @@ void exchange_cost(benchmark::State& state, char name, double size_ratio) {
     state.counters["reads"] = static_cast<double>(schedule.reads_of(schedule.share(0)).size());
 }
 
+// Arguments: tiles per axis, load. The two ways a two-thread step shares the particles
+// (dynamics.exchange): two copies of the packing, one stepping on the threads' copies and one in
+// place, take turns, kBlock steps each per iteration (the same trajectory bit for bit); the
+// counter `in_place_over_copies` is the ratio of their median block times (> 1: the copies are
+// faster). With load = 1 a third thread spins throughout, as the relaxation workers of a run
+// or another sweep job do on a machine with as many cores as the step has threads.
+void exchange_paths(benchmark::State& state, char name, double size_ratio) {
+    constexpr int kBlock = 200;
+    const int tiles = static_cast<int>(state.range(0));
+    Simulation copies = peer_case(name, size_ratio, 2, tiles, Exchange::copies);
+    Simulation in_place = peer_case(name, size_ratio, 2, tiles, Exchange::in_place);
+    std::atomic<bool> stop = false;
+    std::thread load;
+    if (state.range(1) == 1) {
+        load = std::thread([&stop] {
+            double x = 1.0;
+            while (!stop.load(std::memory_order_relaxed)) {
+                for (int k = 0; k < 1000; ++k) x = x * 1.0000001 + 1e-9;
+                benchmark::DoNotOptimize(x);
+            }
+        });
+    }
+    auto seconds = [](Simulation& sim) {
+        const auto start = std::chrono::steady_clock::now();
+        sim.run(kBlock);
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    std::vector<double> t_copies, t_in_place;
+    for (auto _ : state) {
+        t_copies.push_back(seconds(copies));
+        t_in_place.push_back(seconds(in_place));
+    }
+    stop = true;
+    if (load.joinable()) load.join();
+    auto median = [](std::vector<double> t) {
+        std::nth_element(t.begin(), t.begin() + t.size() / 2, t.end());
+        return t[t.size() / 2];
+    };
+    state.counters["ms_copies"] = 1e3 * median(t_copies) / kBlock;
+    state.counters["ms_in_place"] = 1e3 * median(t_in_place) / kBlock;
+    state.counters["in_place_over_copies"] = median(t_in_place) / median(t_copies);
+    state.counters["same_positions"] = position_hash(copies.particles(), copies.box()) ==
+                                       position_hash(in_place.particles(), in_place.box());
+}
+
 // Argument: δ in thousandths.
 void delta_scaling(benchmark::State& state) {
     const double size_ratio = static_cast<double>(state.range(0)) / 1000.0;
@@ -282,6 +333,7 @@ using jamdem::peer_scaling;
 using jamdem::delta_scaling;
 using jamdem::thread_speedup;
 using jamdem::exchange_cost;
+using jamdem::exchange_paths;
 
 // Threads × N on the peer packings (c) δ = 1 and (a) δ = 0.15, tiled k³ times.
 BENCHMARK_CAPTURE(peer_scaling, c, 'c', 1.0)
@@ -297,6 +349,12 @@ BENCHMARK_CAPTURE(thread_speedup, a, 'a', 0.15)->Arg(1)->Arg(2)->ArgName("tiles"
 // Per-particle cost against δ at N = 6000, X_S = 0.3, one thread.
 BENCHMARK_CAPTURE(exchange_cost, a, 'a', 0.15)->MinTime(3.0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(exchange_cost, c, 'c', 1.0)->MinTime(3.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(exchange_paths, a, 'a', 0.15)
+    ->ArgsProduct({{1, 2}, {0, 1}})->ArgNames({"tiles", "load"})
+    ->MinTime(4.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(exchange_paths, c, 'c', 1.0)
+    ->ArgsProduct({{1, 2}, {0, 1}})->ArgNames({"tiles", "load"})
+    ->MinTime(4.0)->Unit(benchmark::kMillisecond);
 BENCHMARK(delta_scaling)->Arg(1000)->Arg(500)->Arg(300)->Arg(200)->Arg(150)->Arg(100)
     ->ArgName("delta_milli")->MinTime(2.0)->Unit(benchmark::kMillisecond);
 

@@ -16,6 +16,7 @@ add_library(jamdem_core
   jamdem/core/thread_team.cpp
   jamdem/dynamics/fire.cpp
   jamdem/dynamics/force_schedule.cpp
+  jamdem/dynamics/particle_team.cpp
   jamdem/dynamics/thread_views.cpp
   jamdem/dynamics/simulation.cpp
   jamdem/io/config.cpp

@@ -14,7 +14,8 @@ namespace jamdem {
 namespace {
 
 Simulation compressed(std::uint64_t seed, int threads, std::size_t particles = 800,
-                      std::uint64_t steps = 3000, double strain_rate = -2000.0) {
+                      std::uint64_t steps = 3000, double strain_rate = -2000.0,
+                      Exchange exchange = Exchange::automatic) {
     const Material material;
     const BidisperseCounts c = bidisperse_counts(particles, 0.3, 0.3);
     Snapshot s = random_packing(bidisperse_kinds(c.large, c.small, 0.3, material), 0.35, 0.01, seed);
@@ -22,7 +23,7 @@ Simulation compressed(std::uint64_t seed, int threads, std::size_t particles = 8
     const ContactModel model = make_contact_model(material, masses);
     const double dt = default_time_step(pair_regimes(model, masses, material.drag));
     Simulation sim(std::move(s.particles), s.box, model,
-                   {dt, material.drag, 0.3 * 0.3e-3, threads});
+                   {dt, material.drag, 0.3 * 0.3e-3, threads, exchange});
     sim.run(steps, strain_rate);
     return sim;
 }
@@ -44,10 +45,10 @@ TEST(Determinism, SameSeedGivesBitIdenticalTrajectory) {
 // Threads split the force loop by slabs (ForceSchedule); the sum order, and so every bit of the
 // trajectory, must not depend on how many there are. Large enough for many slabs per class.
 TEST(Determinism, ThreadCountDoesNotChangeABit) {
-    const Simulation one = compressed(9, 1, 6000, 600, -200.0);
+    Simulation one = compressed(9, 1, 6000, 600, -200.0);
     ASSERT_GT(one.observe().contacts, 100u);
     for (int threads : {2, 3}) {
-        const Simulation many = compressed(9, threads, 6000, 600, -200.0);
+        Simulation many = compressed(9, threads, 6000, 600, -200.0);
         EXPECT_TRUE(bit_identical(one.particles().position, many.particles().position))
             << threads << " threads";
         EXPECT_TRUE(bit_identical(one.particles().velocity, many.particles().velocity))
@@ -62,7 +63,7 @@ TEST(Determinism, ThreadCountDoesNotChangeABit) {
 // half-step velocities would make the energy's error first order in dt.)
 TEST(Determinism, ReadingTheStateBetweenStepsDoesNotChangeABit) {
     for (int threads : {1, 2}) {
-        const Simulation straight = compressed(4, threads, 2000, 700, -500.0);
+        Simulation straight = compressed(4, threads, 2000, 700, -500.0);
         Simulation read = compressed(4, threads, 2000, 0);
         double kinetic = 0.0;
         for (int step = 1; step <= 700; ++step) {
@@ -74,6 +75,24 @@ TEST(Determinism, ReadingTheStateBetweenStepsDoesNotChangeABit) {
             << threads << " threads";
         EXPECT_TRUE(bit_identical(straight.particles().velocity, read.particles().velocity))
             << threads << " threads";
+    }
+}
+
+// dynamics.exchange forces either way of sharing a two-thread step: each must keep every bit
+// through the runs' rebalances (every ForceSchedule::kPassesPerBalance passes) and list
+// rebuilds, and say which way it stepped.
+TEST(Determinism, EachExchangeKeepsEveryBitThroughRebalancesAndRebuilds) {
+    constexpr std::uint64_t kSteps = 5 * ForceSchedule::kPassesPerBalance;
+    Simulation one = compressed(9, 1, 6000, kSteps, -500.0);
+    ASSERT_GT(one.neighbors().rebuild_count(), 2u);
+    for (const Exchange exchange : {Exchange::copies, Exchange::in_place}) {
+        Simulation two = compressed(9, 2, 6000, kSteps, -500.0, exchange);
+        EXPECT_EQ(two.neighbors().rebuild_count(), one.neighbors().rebuild_count());
+        const bool on_copies = exchange == Exchange::copies;
+        EXPECT_EQ(two.team().passes_on_copies(), on_copies ? kSteps : 0u);
+        EXPECT_EQ(two.team().passes_in_place(), on_copies ? 0u : kSteps);
+        EXPECT_TRUE(bit_identical(one.particles().position, two.particles().position));
+        EXPECT_TRUE(bit_identical(one.particles().velocity, two.particles().velocity));
     }
 }
 
@@ -130,7 +149,7 @@ TEST(Determinism, ChangesBetweenStepsReachEveryThread) {
 // cores (as with sweep --jobs and dynamics.threads together): the threads of a team are then
 // descheduled in turn, and the trajectories keep every bit.
 TEST(Determinism, RunsOnMoreThreadsThanCoresDoNotChangeABit) {
-    const Simulation one = compressed(9, 1, 6000, 200, -200.0);
+    Simulation one = compressed(9, 1, 6000, 200, -200.0);
     std::vector<std::vector<Vec3>> positions(3);
     std::vector<std::thread> runs;
     for (int r = 0; r < 3; ++r) {

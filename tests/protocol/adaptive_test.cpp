@@ -123,7 +123,9 @@ TEST_F(Adaptive, KeepsTheJumpInsideARefinedBracket) {
     for (std::size_t k = 0; k < adaptive.states.size(); ++k) {
         const StaticState& s = adaptive.states[k];
         EXPECT_NEAR(s.phi, 0.72 - 0.002 * static_cast<double>(s.index), 1e-9);
-        if (k > 0) EXPECT_GT(s.index, adaptive.states[k - 1].index);
+        if (k > 0) {
+            EXPECT_GT(s.index, adaptive.states[k - 1].index);
+        }
     }
     EXPECT_NEAR(adaptive.states.back().phi, 0.62, 1e-9);
     const nlohmann::json j = summary(dir), uj = summary(root_ / "uniform");

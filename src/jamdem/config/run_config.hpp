@@ -29,10 +29,16 @@ struct SystemConfig {
     bool operator==(const SystemConfig&) const = default;
 };
 
+/// How the threads of one simulation share a step (dynamics/particle_team.hpp): each on its own
+/// copy of the positions and velocities, or all in place; automatic: both timed now and then,
+/// the faster kept. The results are the same bits whichever is used.
+enum class Exchange { automatic, copies, in_place };
+
 struct DynamicsConfig {
     double time_step = 0.0;  // [s]; 0 = t_c/50 of the fastest pair (contact/regime.hpp)
     double skin = 0.0;       // Verlet skin [m]; 0 = 0.5 d_S, as in the LAMMPS peer scripts
     int threads = 1;         // threads of one simulation; 0 = hardware threads; no effect on results
+    Exchange exchange = Exchange::automatic;  // with several threads; no effect on results
     bool operator==(const DynamicsConfig&) const = default;
 };
 

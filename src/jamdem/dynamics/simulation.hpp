@@ -8,21 +8,18 @@
 /// and reads observables. At every list rebuild positions are wrapped and particles reordered
 /// spatially: index i is not stable across steps, tag[i] is; between rebuilds a position may
 /// lie outside the box by less than the skin (wrap it with box().wrap() to output it). It does
-/// not decide the time step: the caller passes a checked one. With threads, its team
-/// (core/thread_team.hpp) runs a whole step: each thread integrates the particles of its slabs,
-/// and the list check is the one barrier (dynamics/force_schedule.hpp); each thread steps on its
-/// own copy of the positions and velocities when that is faster, which is timed every few
-/// thousand steps (dynamics/thread_views.hpp). A step leaves its last half kick pending and the
-/// next step applies it in its first pass, addition for addition as separate kicks would (one
-/// sweep of the velocities per step); whatever reads the velocities (particles(), observe(),
-/// state(), ...) applies it first, so it is never seen and never changes a bit.
+/// not decide the time step: the caller passes a checked one. Threads, their copies of the
+/// particles and the list are its ParticleTeam's (dynamics/particle_team.hpp): a step is one
+/// pass of it. A step leaves its last half kick pending and the next step applies it in its
+/// first pass, addition for addition as separate kicks would (one sweep of the velocities per
+/// step); whatever reads the velocities (particles(), observe(), state(), ...) applies it first,
+/// so it is never seen and never changes a bit. Those readers are therefore not const.
 #include <cstdint>
 #include <exception>
 #include <optional>
 
-#include "jamdem/dynamics/forces.hpp"
-#include "jamdem/dynamics/thread_views.hpp"
-#include "jamdem/neighbor/verlet_list.hpp"
+#include "jamdem/dynamics/fire.hpp"
+#include "jamdem/dynamics/particle_team.hpp"
 #include "jamdem/state/snapshot.hpp"
 
 namespace jamdem {
@@ -37,24 +34,12 @@ struct Observables {
     double max_relative_overlap = 0.0;  // max α / min(R_i, R_j)
 };
 
-/// When FIRE minimisation stops (see Simulation::minimize).
-struct MinimizeSettings {
-    double force_ratio = 1e-4;    // converged: RMS net force ≤ this × mean contact force,
-    double energy_floor = 0.0;    // or E_pot ≤ N × this [J], or no contact left (unjammed)
-    std::uint64_t max_steps = 0;  // give up after these steps
-    std::uint64_t check_every = 100;
-};
-
-struct MinimizeResult {
-    std::uint64_t steps = 0;
-    bool converged = false;
-};
-
 struct SimulationParams {
     double time_step = 0.0;  // [s], checked by check_time_step() beforehand
     double drag = 0.0;       // background drag γ_b [kg/s]
     double skin = 0.0;       // Verlet skin [m]
     int threads = 1;         // for forces and integration; results do not depend on it
+    Exchange exchange = Exchange::automatic;  // threads' copies (ParticleTeam); same results
 };
 
 /// The dynamic state of a Simulation, enough to continue it bit for bit (checkpoints).
@@ -90,75 +75,48 @@ public:
     MinimizeResult minimize(const MinimizeSettings& settings);
 
     /// The particles at the last full step (this applies a pending half kick, see step()).
-    const Particles& particles() const;
-    const PeriodicBox& box() const { return box_; }
+    const Particles& particles();
+    const PeriodicBox& box() const { return team_.box(); }
     const ContactModel& model() const { return model_; }
     const SimulationParams& params() const { return params_; }
-    const VerletList& neighbors() const { return neighbors_; }
-    const ForceSchedule& schedule() const { return schedule_; }
+    const VerletList& neighbors() const { return team_.neighbors(); }
+    const ForceSchedule& schedule() const { return team_.schedule(); }
+    const ParticleTeam& team() const { return team_; }
     std::uint64_t step_count() const { return step_count_; }
 
-    double kinetic_energy() const;
-    double packing_fraction() const { return solid_volume_ / box_.volume(); }
+    double kinetic_energy();
+    double packing_fraction() const { return solid_volume_ / team_.box().volume(); }
     /// Contacts, energies and pressure of the current state (full-step velocities and the last
     /// step's strain rate, so the dashpot part of the pressure is included). One pair pass.
-    Observables observe() const;
+    Observables observe();
 
     /// Wraps positions, sorts particles spatially and rebuilds the Verlet list now.
-    void rebuild_neighbors();
-    SimulationState state() const {
-        return {particles(), box_, step_count_, strain_rate_, solid_volume_};
-    }
+    void rebuild_neighbors() { team_.rebuild_neighbors(); }
+    SimulationState state() { return {particles(), box(), step_count_, strain_rate_, solid_volume_}; }
     /// The particles with positions wrapped into the box, for analysis and output.
-    Snapshot snapshot() const {
-        Snapshot s{particles(), box_};
-        for (auto& r : s.particles.position) r = box_.wrap(r);
+    Snapshot snapshot() {
+        Snapshot s{particles(), box()};
+        for (auto& r : s.particles.position) r = box().wrap(r);
         return s;
     }
 
 private:
-    void evaluate_forces(double strain_rate);
-    // Keeps the pair list complete after the particles or the box moved: a refilter (and the
-    // schedule's ghost pairs found again) or, if that cannot, a rebuild.
-    // Inlined into the step's team, whose pair loop the compiler codes differently around an
-    // out-of-line call (jamdem_bench's peer cases show it).
-    [[gnu::always_inline]] inline void refresh_neighbors();
-    template <bool kViewed>
-    void step_team(double strain_rate);  // step(): kViewed through the views
+    // One thread's particles at the start of a step (see step()).
     LargestDisplacements kick_and_drift(ForceSchedule::ParticleRange range, double dt,
-                                        double scale, bool settle, Vec3* velocity,
-                                        Vec3* position);
-    // Brings the shared arrays' positions and velocities up to the views' (when ahead).
-    void gather() const;
-    // Applies the last step's pending half kick: velocities at the full step. Const, as the
-    // state it shows does not change (particles_ is mutable for it alone).
-    void settle_kick() const;
-    // Called by every thread of the team with the two largest displacements of its particles:
-    // one barrier, then a refilter or rebuild on one thread if the merged two spend `budget`.
-    // Returns the thread's share of the (possibly new) slabs, or none if that rebuild threw:
-    // its exception is kept in failure_ and rethrown once the team has ended.
-    std::optional<ForceSchedule::Share> check_list_in_team(int thread,
-                                                           const LargestDisplacements& mine,
-                                                           double budget);
-    void rethrow_failure();
+                                        double scale, bool settle, Vec3* force,
+                                        const double* inv_mass, Vec3* velocity,
+                                        Vec3* position) const;
+    // Applies the last step's pending half kick: velocities at the full step.
+    void settle_kick();
 
-    mutable Particles particles_;
-    PeriodicBox box_;
+    // Σ (4/3) π R³ in the particles' first order: initialised before team_ sorts them.
+    double solid_volume_ = 0.0;
+    ParticleTeam team_;
     ContactModel model_;
     SimulationParams params_;
-    VerletList neighbors_;
-    ForceSchedule schedule_;  // slabs of the spatial order, set at every list rebuild
-    ThreadTeam team_;
-    ThreadViews views_;  // with several threads
-    ExchangeChoice exchange_;  // whether their steps use views_
-    mutable bool views_current_ = false;  // false after any change made outside a step
-    mutable bool views_ahead_ = false;    // the shared arrays lack the views' last steps
-    std::vector<LargestDisplacements> moved_;  // per thread, for check_list_in_team()
-    std::exception_ptr failure_;                // of a rebuild inside the team
-    double solid_volume_ = 0.0;
     std::uint64_t step_count_ = 0;
     double strain_rate_ = 0.0;  // of the last step
-    mutable bool kick_pending_ = false;  // the last step's second half kick is not applied yet
+    bool kick_pending_ = false;  // the last step's second half kick is not applied yet
 };
 
 }  // namespace jamdem

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "jamdem/config/run_config.hpp"
 #include "jamdem/dynamics/force_schedule.hpp"
 #include "jamdem/state/particles.hpp"
 
@@ -67,21 +68,26 @@ private:
 };
 
 /// Whether a step on several threads reads the others' particles through the views or in place,
-/// in the shared arrays. Both give the same bits; which is faster depends on the case (the
-/// share of particles other threads read) and on how dear the host makes line transfers at
-/// the time, so every kPeriod steps both are timed, in alternate blocks, and the faster is kept
-/// until the next trial.
+/// in the shared arrays: as `setting` says, or, for Exchange::automatic, timed. Both give the
+/// same bits; which is faster depends on the case (the share of particles other threads read)
+/// and on how dear the host makes line transfers at the time (other processes on its cores
+/// make them dearer), so every kPeriod steps both are timed, in alternate blocks, and the
+/// faster is kept until the next trial.
 class ExchangeChoice {
 public:
     using Clock = std::chrono::steady_clock;
     static constexpr std::uint64_t kBlockSteps = 64;  // a trial: in place, views, in place, views
     static constexpr std::uint64_t kPeriod = 8192;    // steps from one trial to the next
 
+    explicit ExchangeChoice(Exchange setting = Exchange::automatic) : setting_(setting) {}
+
     bool viewed() const {
+        if (setting_ != Exchange::automatic) return setting_ == Exchange::copies;
         return step_ < 4 * kBlockSteps ? (step_ / kBlockSteps) % 2 == 1 : viewed_;
     }
     /// The step just taken, in the way viewed() gave, took `time`.
     void record(Clock::duration time) {
+        if (setting_ != Exchange::automatic) return;
         if (step_ < 4 * kBlockSteps) trial_[viewed() ? 1 : 0] += time;
         if (++step_ == 4 * kBlockSteps) viewed_ = trial_[1] < trial_[0];
         if (step_ == kPeriod) {
@@ -91,6 +97,7 @@ public:
     }
 
 private:
+    Exchange setting_;
     std::uint64_t step_ = 0;  // within the period
     std::array<Clock::duration, 2> trial_{};  // in place, views
     bool viewed_ = false;

@@ -153,6 +153,13 @@ std::vector<Key> make_schema() {
                 "threads of one simulation (MD steps and FIRE minimisation); 0 = hardware "
                 "threads; results are bit-identical whatever the count "
                 "([performance.md](performance.md))");
+    dyn.choice("exchange", &DynamicsConfig::exchange,
+               std::array{std::pair{Exchange::automatic, "auto"},
+                          std::pair{Exchange::copies, "copies"},
+                          std::pair{Exchange::in_place, "in_place"}},
+               "with several threads: each steps on its own copy of the particles, or all in "
+               "place; auto = both timed every 8192 steps, the faster kept; results are "
+               "bit-identical whichever");
 
     SectionKeys<ProtocolConfig> pro(table, "protocol", &RunConfig::protocol);
     pro.choice("kind", &ProtocolConfig::kind,

@@ -9,7 +9,7 @@
 
 namespace jamdem {
 
-void check_health(const Simulation& sim, const Observables& o, const RunConfig& config,
+void check_health(Simulation& sim, const Observables& o, const RunConfig& config,
                   const ResolvedRun& resolved) {
     const Particles& p = sim.particles();
     const std::uint64_t step = sim.step_count();

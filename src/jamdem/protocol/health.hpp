@@ -10,7 +10,7 @@
 namespace jamdem {
 
 /// Throws SimulationError when `o` (observed on `sim` now) breaks a limit of config.health.
-void check_health(const Simulation& sim, const Observables& o, const RunConfig& config,
+void check_health(Simulation& sim, const Observables& o, const RunConfig& config,
                   const ResolvedRun& resolved);
 
 }  // namespace jamdem

@@ -63,7 +63,8 @@ SimulationParams simulation_params(const RunConfig& config, const ResolvedRun& r
     const int threads = config.dynamics.threads > 0
                             ? config.dynamics.threads
                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    return {resolved.time_step, config.material.drag, resolved.skin, threads};
+    return {resolved.time_step, config.material.drag, resolved.skin, threads,
+            config.dynamics.exchange};
 }
 
 int relaxation_workers(const RunConfig& config, const ResolvedRun& resolved) {

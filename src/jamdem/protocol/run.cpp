@@ -175,7 +175,9 @@ RunOutcome Driver::execute() {
                           {"relaxation_at_phi_max", cursor_.relaxation_evaluations},
                           {"decompression", cursor_.decompression_evaluations},
                           {"discarded", cursor_.discarded_evaluations}},
-                         cursor_.wall_seconds},
+                         cursor_.wall_seconds,
+                         sim_->team().passes_on_copies(),
+                         sim_->team().passes_in_place()},
                         states_);
     return outcome(resumed, was_complete);
 }

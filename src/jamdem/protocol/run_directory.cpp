@@ -7,6 +7,7 @@
 #include "jamdem/core/error.hpp"
 #include "jamdem/io/analysis_report.hpp"
 #include "jamdem/io/config.hpp"
+#include "jamdem/io/config_schema.hpp"
 #include "jamdem/io/lammps_data.hpp"
 #include "jamdem/io/snapshot_writer.hpp"
 #include "jamdem/io/text_file.hpp"
@@ -18,10 +19,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A choice key's value as the config file writes it.
+std::string key_text(const RunConfig& config, const std::string& full_name) {
+    for (const schema::Key& key : schema::keys()) {
+        if (key.full_name() == full_name) return std::get<std::string>(key.get(config));
+    }
+    throw std::logic_error("no config key " + full_name);
+}
+
 RunConfig comparable(RunConfig c) {
     // Thread counts and directory do not change results; everything else must match to resume.
     c.output.threads = 0;
     c.dynamics.threads = 0;
+    c.dynamics.exchange = Exchange::automatic;
     c.output.directory = RunConfig{}.output.directory;
     return c;
 }
@@ -214,6 +224,10 @@ void RunDirectory::save_summary(const RunSummary& summary, const std::vector<Sta
                                 {"restitution", reg.restitution}});
     }
     j["steps"] = summary.steps;
+    j["threads"] = {{"dynamics", simulation_params(config_, resolved_).threads},
+                    {"exchange", key_text(config_, "dynamics.exchange")},
+                    {"passes_on_copies", summary.passes_on_copies},
+                    {"passes_in_place", summary.passes_in_place}};
     std::uint64_t total = 0;
     auto& evaluations = j["force_evaluations"];
     evaluations = nlohmann::ordered_json::object();

@@ -36,6 +36,10 @@ struct RunSummary {
     std::uint64_t steps = 0;
     std::vector<std::pair<std::string, std::uint64_t>> force_evaluations;
     double wall_seconds = 0.0;
+    // Two-thread passes of the branch's simulation, on the threads' copies and in place, since
+    // this process started the run or resumed it (dynamics.exchange).
+    std::uint64_t passes_on_copies = 0;
+    std::uint64_t passes_in_place = 0;
 };
 
 class RunStore {

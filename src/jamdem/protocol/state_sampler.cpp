@@ -12,7 +12,7 @@ StateSampler::StateSampler(const RunConfig& config, const ResolvedRun& resolved,
     : config_(config), resolved_(resolved), store_(store), deliver_(std::move(deliver)),
       workers_(relaxation_workers(config, resolved)) {}
 
-StaticState StateSampler::measure(const Simulation& relaxed, std::uint64_t index,
+StaticState StateSampler::measure(Simulation& relaxed, std::uint64_t index,
                                   const RelaxationResult& r) const {
     const Snapshot snap = relaxed.snapshot();
     StateAnalysisOptions options;

@@ -31,7 +31,7 @@ public:
                  Deliver deliver);
 
     /// Measures the relaxed `relaxed` (relaxed by `r`) as state `index`, on this thread.
-    StaticState measure(const Simulation& relaxed, std::uint64_t index,
+    StaticState measure(Simulation& relaxed, std::uint64_t index,
                         const RelaxationResult& r) const;
     /// Samples state `index` of `branch` on a worker: a copy relaxed by config.relaxation, or
     /// measured as it is when `relaxed` gives the branch's own relaxation. Delivers the oldest

@@ -1,0 +1,103 @@
+#include "jamdem/dynamics/particle_team.hpp"
+
+#include <algorithm>
+
+#include "jamdem/neighbor/spatial_order.hpp"
+
+namespace jamdem {
+
+ParticleTeam::ParticleTeam(Particles particles, PeriodicBox box, double skin, int threads,
+                           Exchange exchange)
+    : particles_(std::move(particles)),
+      box_(box),
+      neighbors_(skin),
+      team_(threads),
+      exchange_(exchange),
+      moved_(static_cast<std::size_t>(threads)) {
+    rebuild_neighbors();
+}
+
+void ParticleTeam::rebuild_neighbors() {
+    store_copies();
+    copies_current_ = false;
+    double smallest = particles_.radius.empty() ? 0.0 : particles_.radius[0];
+    for (double r : particles_.radius) smallest = std::min(smallest, r);
+    for (auto& r : particles_.position) r = box_.wrap(r);
+    SpatialOrder sorted = spatial_order(particles_, box_, 2.0 * smallest + neighbors_.skin(),
+                                        2.0 * largest_radius(particles_) + neighbors_.skin());
+    reorder(particles_, sorted.order);
+    neighbors_.rebuild(particles_, box_);
+    // The slabs are used whatever the thread count, so that the sum order never changes.
+    schedule_.set(std::move(sorted.slab_starts), sorted.slab_classes, neighbors_.pairs(),
+                  team_.size());
+}
+
+void ParticleTeam::refresh_neighbors() {
+    store_copies();
+    if (neighbors_.refresh(particles_, box_)) {
+        schedule_.list_changed(neighbors_.pairs());  // a refilter changes the ghost pairs
+    } else {
+        rebuild_neighbors();
+    }
+}
+
+void ParticleTeam::compute_forces(const ContactModel& model, double strain_rate, double drag) {
+    store_copies();
+    jamdem::compute_forces(model, box_, strain_rate, drag, neighbors_.pairs(), particles_,
+                           schedule_, team_);
+}
+
+void ParticleTeam::send(const Lane& lane) {
+    if (on_copies_) copies_.send(lane.thread);
+}
+
+bool ParticleTeam::check_list(Lane& lane, const LargestDisplacements& mine, double budget) {
+    const int thread = lane.thread;
+    const std::uint64_t version = schedule_.version();
+    moved_[static_cast<std::size_t>(thread)] = mine;
+    team_.barrier();
+    LargestDisplacements moved;
+    for (const LargestDisplacements& m : moved_) moved.merge(m);
+    if (moved.first + moved.second >= budget) {  // the same answer on every thread
+        if (on_copies_) {  // the list is found from the shared arrays
+            copies_.store(thread, particles_);
+            team_.barrier();
+            if (thread == 0) copies_ahead_ = false;  // every thread has stored its own
+        }
+        if (thread == 0) {
+            try {
+                if (neighbors_.refresh(particles_, box_)) {
+                    schedule_.list_changed(neighbors_.pairs());
+                } else {
+                    rebuild_neighbors();
+                }
+                if (on_copies_) copies_.plan(schedule_);  // the copies are filled after the barrier
+            } catch (...) {  // e.g. a box shrunk below the list's reach
+                failure_ = std::current_exception();
+            }
+        }
+        team_.barrier();
+        if (failure_) return false;
+    }
+    lane.share = schedule_.share(thread);  // a rebuild re-sorts the particles
+    if (on_copies_) {
+        if (schedule_.version() == version) {
+            copies_.receive(thread);
+        } else {  // a new list, planned by thread 0 at the barrier
+            copies_.copy(thread, particles_);
+        }
+    }
+    return true;
+}
+
+void ParticleTeam::store_copies() {
+    if (!copies_ahead_) return;
+    for (int t = 0; t < team_.size(); ++t) copies_.store(t, particles_);
+    copies_ahead_ = false;
+}
+
+void ParticleTeam::rethrow_failure() {
+    if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
+}
+
+}  // namespace jamdem
