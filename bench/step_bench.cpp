@@ -266,16 +266,21 @@ void exchange_cost(benchmark::State& state, char name, double size_ratio) {
 }
 
 // Arguments: tiles per axis, load. The two ways a two-thread step shares the particles
-// (dynamics.exchange): two copies of the packing, one stepping on the threads' copies and one in
-// place, take turns, kBlock steps each per iteration (the same trajectory bit for bit); the
-// counter `in_place_over_copies` is the ratio of their median block times (> 1: the copies are
-// faster). With load = 1 a third thread spins throughout, as the relaxation workers of a run
-// or another sweep job do on a machine with as many cores as the step has threads.
+// (dynamics.exchange), taking turns on one packing: each turn continues the state in a fresh
+// simulation forced to one way (its own team: an idle team's threads would spin beside the
+// other's) and times kBlock steps after a short warm-up. `in_place_over_copies` is the ratio of
+// the median block times (> 1: the copies are faster). With load = 1 a third thread spins
+// throughout, as the relaxation workers of a run or another sweep job do on a machine with as
+// many cores as the step has threads.
 void exchange_paths(benchmark::State& state, char name, double size_ratio) {
     constexpr int kBlock = 200;
+    constexpr int kWarmUp = 20;
     const int tiles = static_cast<int>(state.range(0));
-    Simulation copies = peer_case(name, size_ratio, 2, tiles, Exchange::copies);
-    Simulation in_place = peer_case(name, size_ratio, 2, tiles, Exchange::in_place);
+    SimulationState current = peer_case(name, size_ratio, 2, tiles).state();
+    const Simulation model_source = peer_case(name, size_ratio, 1, 1);
+    const ContactModel model = model_source.model();
+    SimulationParams params = model_source.params();
+    params.threads = 2;
     std::atomic<bool> stop = false;
     std::thread load;
     if (state.range(1) == 1) {
@@ -287,15 +292,21 @@ void exchange_paths(benchmark::State& state, char name, double size_ratio) {
             }
         });
     }
-    auto seconds = [](Simulation& sim) {
+    auto block = [&](Exchange exchange) {
+        params.exchange = exchange;
+        Simulation sim(current, model, params);
+        sim.run(kWarmUp);
         const auto start = std::chrono::steady_clock::now();
         sim.run(kBlock);
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double t =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        current = sim.state();
+        return t;
     };
     std::vector<double> t_copies, t_in_place;
     for (auto _ : state) {
-        t_copies.push_back(seconds(copies));
-        t_in_place.push_back(seconds(in_place));
+        t_copies.push_back(block(Exchange::copies));
+        t_in_place.push_back(block(Exchange::in_place));
     }
     stop = true;
     if (load.joinable()) load.join();
@@ -306,8 +317,6 @@ void exchange_paths(benchmark::State& state, char name, double size_ratio) {
     state.counters["ms_copies"] = 1e3 * median(t_copies) / kBlock;
     state.counters["ms_in_place"] = 1e3 * median(t_in_place) / kBlock;
     state.counters["in_place_over_copies"] = median(t_in_place) / median(t_copies);
-    state.counters["same_positions"] = position_hash(copies.particles(), copies.box()) ==
-                                       position_hash(in_place.particles(), in_place.box());
 }
 
 // Argument: δ in thousandths.

@@ -109,6 +109,7 @@ EXEMPT = {
     "build/bench/bench/jamdem_bench --benchmark_filter=thread_speedup": "benchmark",
     "build/bench/bench/jamdem_bench --benchmark_filter=peer_scaling": "benchmark",
     "build/bench/bench/jamdem_bench --benchmark_filter=delta_scaling": "benchmark",
+    "build/bench/bench/jamdem_bench --benchmark_filter=exchange_paths": "benchmark",
     "bash bench/compare_lammps.sh 3": "benchmark against LAMMPS: minutes, needs the peer scripts",
 }
 
