@@ -218,7 +218,7 @@ void exchange_cost(benchmark::State& state, char name, double size_ratio) {
     const ForceSchedule& schedule = sim.schedule();
     std::vector<std::vector<Index>> local(2);
     for (int t = 0; t < 2; ++t) {
-        const ForceSchedule::ParticleRange own = schedule.particles_of(schedule.share(t));
+        const ParticleRange own = schedule.particles_of(schedule.share(t));
         const std::size_t reads = schedule.reads_of(schedule.share(t)).size();
         for (std::size_t q = 0; q < reads; ++q) {
             local[t].push_back(own.first + static_cast<Index>(q * (own.end - own.first) / reads));
@@ -230,7 +230,7 @@ void exchange_cost(benchmark::State& state, char name, double size_ratio) {
     team.run([&](int t) { views.copy(t, p); });
     // mode: 0 in place, 1 views, 2 local
     auto step = [&](int t, int mode) {
-        const ForceSchedule::ParticleRange own = schedule.particles_of(schedule.share(t));
+        const ParticleRange own = schedule.particles_of(schedule.share(t));
         Vec3* const position = mode == 1 ? views.position(t) : p.position.data();
         Vec3* const velocity = mode == 1 ? views.velocity(t) : p.velocity.data();
         for (Index i = own.first; i < own.end; ++i) {

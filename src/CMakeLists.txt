@@ -59,7 +59,7 @@ target_include_directories(jamdem_core PUBLIC
 # io/analysis_report.hpp returns nlohmann::json, so its users need the headers too.
 target_link_libraries(jamdem_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE ZLIB::ZLIB tomlplusplus::tomlplusplus $<BUILD_INTERFACE:jamdem_flags>)
-# The public headers inline numerics (the pair loop of dynamics/forces.hpp, vectors, the box):
+# The public headers inline numerics (the pair loop of dynamics/pair_kernel.hpp, vectors, the box):
 # compiled in a consumer without contraction they give the library's bits.
 target_compile_options(jamdem_core PUBLIC -ffp-contract=off)
 

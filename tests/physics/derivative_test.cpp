@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "jamdem/dynamics/forces.hpp"
+#include "jamdem/dynamics/pair_kernel.hpp"
 #include "jamdem/neighbor/hgrid.hpp"
 #include "support/scenes.hpp"
 
@@ -31,7 +31,7 @@ double elastic_energy(const ContactModel& model, const PeriodicBox& box, const P
     HierarchicalGrid grid;
     PairList list;
     grid.build(p, box, skin, list);
-    return measure_contacts(model, box, 0.0, list, p).potential_energy;
+    return measure_contacts(model, box, list, p).potential_energy;
 }
 
 class SystemDerivatives : public ::testing::TestWithParam<int> {
@@ -50,10 +50,7 @@ TEST_P(SystemDerivatives, ForceOnEachParticleIsMinusEnergyGradient) {
     PairList list;
     grid.build(s.particles, s.box, skin, list);
     Particles with_forces = s.particles;
-    ForceSchedule one_slab;
-    one_slab.set({0, static_cast<Index>(with_forces.size())}, 1, list, 1);
-    ThreadTeam alone;
-    compute_forces(m, s.box, 0.0, 0.0, list, with_forces, one_slab, alone);
+    compute_forces(m, s.box, list, with_forces);
     const double h = 1e-9;
     for (Index i = 0; i < 300; i += 37) {
         for (int axis = 0; axis < 3; ++axis) {
@@ -80,7 +77,7 @@ TEST_P(SystemDerivatives, VirialPressureIsMinusEnergyVolumeDerivative) {
     PairList list;
     grid.build(s.particles, s.box, skin, list);
     const Particles& p = s.particles;
-    const ForceTotals totals = measure_contacts(m, s.box, 0.0, list, p);
+    const ForceTotals totals = measure_contacts(m, s.box, list, p);
     const double pressure = totals.virial / (3.0 * s.box.volume());
     ASSERT_GT(pressure, 0.0);
 

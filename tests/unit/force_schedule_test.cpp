@@ -172,7 +172,7 @@ TEST(ForceSchedule, EveryPairIntoAThreadFromAnotherIsOneOfItsGhostPairs) {
         EXPECT_TRUE(moved) << threads << " threads";
         for (int thread = 0; thread < threads; ++thread) {
             const ForceSchedule::Share share = schedule.share(thread);
-            const ForceSchedule::ParticleRange own = schedule.particles_of(share);
+            const ParticleRange own = schedule.particles_of(share);
             std::vector<std::pair<Index, Index>> expected;  // (i, k), sorted
             for (Index i = 0; i < 200; ++i) {
                 if (own.contains(i)) continue;
@@ -186,7 +186,7 @@ TEST(ForceSchedule, EveryPairIntoAThreadFromAnotherIsOneOfItsGhostPairs) {
                     EXPECT_EQ(v.first_pair, v.end_pair);
                     continue;
                 }
-                for (const ForceSchedule::ListedPair& pair : schedule.ghost_pairs(share, v)) {
+                for (const ListedPair& pair : schedule.ghost_pairs(share, v)) {
                     EXPECT_GE(pair.i, schedule.slab_start(v.slab));
                     EXPECT_LT(pair.i, schedule.slab_start(v.slab + 1));
                     found.emplace_back(pair.i, pair.k);
@@ -228,7 +228,7 @@ TEST(ThreadViews, EachThreadReceivesWhatItsPassReads) {
         for (int round = 1; round <= 3; ++round) {
             team.run([&](int thread) {
                 if (round == 1) views.copy(thread, p);
-                const ForceSchedule::ParticleRange own =
+                const ParticleRange own =
                     schedule.particles_of(schedule.share(thread));
                 for (Index i = own.first; i < own.end; ++i) {  // a drift that the others see
                     views.position(thread)[i] = {1.0 * round, 1.0 * i, 0.0};

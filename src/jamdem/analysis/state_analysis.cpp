@@ -4,7 +4,7 @@
 #include <utility>
 #include <variant>
 
-#include "jamdem/dynamics/forces.hpp"
+#include "jamdem/dynamics/pair_kernel.hpp"
 
 namespace jamdem {
 
@@ -22,8 +22,8 @@ StateAnalysis analyze_state(const Snapshot& snapshot, const ContactModel& model,
 
     // The pair loop counts every pair with α > 0 (the force law's support), whatever the
     // contact threshold: the pressure is a property of the forces, not of the network rule.
-    const ForceTotals totals = measure_contacts(model, snapshot.box, options.strain_rate,
-                                                candidates, p);
+    const ForceTotals totals =
+        measure_contacts(model, snapshot.box, candidates, p, options.strain_rate);
     const bool no_network = totals.potential_energy <=
                             static_cast<double>(p.size()) * options.network_energy_floor;
     const ForceNetwork force_network =
@@ -72,17 +72,14 @@ ContactForces contact_forces(const Snapshot& snapshot, const ContactModel& model
     out.force.reserve(network.pairs.size());
     std::visit(
         [&](const auto& law) {
-            // The pair loop's arithmetic (dynamics/forces.hpp), on the minimum image.
+            // The pair loop's arithmetic (dynamics/pair_kernel.hpp), on the minimum image.
             for (const auto& [i, j] : network.pairs) {
                 const Vec3 d = snapshot.box.minimum_image(p.position[i] - p.position[j]);
-                const double r = std::sqrt(norm2(d));
-                const double inverse_r = 1.0 / r;
-                const double overlap = p.radius[i] + p.radius[j] - r;
-                const double rate =
-                    -dot(d, p.velocity[i] - p.velocity[j]) * inverse_r - strain_rate * r;
-                out.overlap.push_back(overlap);
-                out.force.push_back(
-                    law.force(model.table(p.species[i], p.species[j]), overlap, rate));
+                const NormalContact n = normal_contact(
+                    law, model.table(p.species[i], p.species[j]), d, norm2(d),
+                    p.radius[i] + p.radius[j], p.velocity[i] - p.velocity[j], strain_rate);
+                out.overlap.push_back(n.overlap);
+                out.force.push_back(n.force);
             }
         },
         model.law);

@@ -3,7 +3,7 @@
 /// the force network after rattler removal, pressure and energies. A pure function of the
 /// snapshot and the contact model (HOOMD's Compute, jax-md's quantity.py): re-running it on a
 /// saved state gives the same numbers. The pressure reuses the engine's one pair loop
-/// (dynamics/forces.hpp, PairMode::measure) on the same candidate list as the contacts.
+/// (dynamics/pair_kernel.hpp, PairMode::measure) on the same candidate list as the contacts.
 ///
 /// Preconditions: positions wrapped; the model's table covers every species present.
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 /// Normal contact laws for frictionless spheres, as small value types that the one generic pair
-/// loop (dynamics/forces.hpp) inlines. A law maps (coefficients, overlap α > 0, overlap rate dα/dt)
+/// loop (dynamics/pair_kernel.hpp) inlines. A law maps (coefficients, overlap α > 0, overlap rate dα/dt)
 /// to the normal force magnitude along n̂ (positive = repulsive) and α to the elastic energy.
 /// Laws hold no scratch state; per-pair coefficients come from the ContactTable.
 ///

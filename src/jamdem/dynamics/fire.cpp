@@ -48,7 +48,7 @@ MinimizeResult FireMinimizer::minimize(ParticleTeam& team, const ContactModel& e
 
     for (auto& v : particles.velocity) v = {};
     team.compute_forces(elastic, 0.0, 0.0);
-    const ForceSchedule& schedule = team.schedule();
+    ForceSchedule& schedule = team.schedule();
 
     // Sums over particles are taken per slab, then over the slabs in order, so that they do
     // not depend on the thread count (each thread fills the entries of its own slabs).
@@ -57,7 +57,7 @@ MinimizeResult FireMinimizer::minimize(ParticleTeam& team, const ContactModel& e
     for (;;) {
         if (result.steps % settings.check_every == 0 || result.steps >= settings.max_steps) {
             const ForceTotals t =
-                measure_contacts(elastic, team.box(), 0.0, team.neighbors().pairs(), particles);
+                measure_contacts(elastic, team.box(), team.neighbors().pairs(), particles);
             double net2 = 0.0;
             for (const Vec3& f : particles.force) net2 += norm2(f);
             // Relative to the contact forces, so that it holds as well just above φ_J, where
@@ -153,7 +153,7 @@ MinimizeResult FireMinimizer::minimize(ParticleTeam& team, const ContactModel& e
             if (!team.check_list(lane, moved, budget)) return;
             const PairKernel kernel(law, elastic.table, team.box(), 0.0, 0.0,
                                     team.neighbors().pairs(), particles, particles.force.data());
-            kernel.forces(schedule, lane.share);
+            force_pass(kernel, schedule, lane.share);
             if (lane.thread == 0) {
                 next_dt = step_dt;
                 next_alpha = step_alpha;

@@ -46,12 +46,7 @@ public:
     Share share(int thread) const;
     /// First particle of a slab (slab_count() gives N).
     Index slab_start(int slab) const { return slab_starts_[static_cast<std::size_t>(slab)]; }
-    /// The particles of a share: [first, end).
-    struct ParticleRange {
-        Index first = 0;
-        Index end = 0;
-        bool contains(Index i) const { return i - first < end - first; }  // unsigned wrap
-    };
+    /// The particles of a share.
     ParticleRange particles_of(const Share& share) const {
         return {slab_start(share.first), slab_start(share.last)};
     }
@@ -61,7 +56,7 @@ public:
     void begin_pass(const PairList& list);
     /// Runs work() as part of the thread's own work: its duration counts towards the balance.
     template <class Work>
-    void timed(const Share& share, Work&& work) const {
+    void timed(const Share& share, Work&& work) {
         const Clock::time_point start = Clock::now();
         work();
         add_work(share, Clock::now() - start);
@@ -69,7 +64,7 @@ public:
     /// A thread's force pass: slab(visit) for its own slabs and their ghosts, in the
     /// schedule's order, timed as its own work.
     template <class SlabFn>
-    void run(const Share& share, SlabFn&& slab) const {
+    void run(const Share& share, SlabFn&& slab) {
         timed(share, [&] {
             for (const Visit& v : plan_of(share)) slab(v);
         });
@@ -82,11 +77,6 @@ public:
         // A ghost's pairs into the thread's particles: [first_pair, end_pair) of its list.
         std::size_t first_pair = 0;
         std::size_t end_pair = 0;
-    };
-    /// A listed pair k of particle i.
-    struct ListedPair {
-        Index i = 0;
-        Index k = 0;
     };
     /// The pairs of a ghost visit of a share's plan into the share's own particles.
     std::span<const ListedPair> ghost_pairs(const Share& share, const Visit& ghost) const {
@@ -116,7 +106,7 @@ public:
     static constexpr int kPassesPerBalance = 128;
 
 private:
-    void add_work(const Share& share, Clock::duration work) const {
+    void add_work(const Share& share, Clock::duration work) {
         busy_[static_cast<std::size_t>(share.thread)].time += work;
     }
     // Work of the slabs before `slab`: their particles plus their listed pairs.
@@ -144,7 +134,7 @@ private:
     std::vector<std::vector<ListedPair>> cross_pairs_{{}};  // per thread, for its ghost visits
     std::vector<std::vector<Index>> reads_{{}};  // per thread: reads_of()
     std::uint64_t version_ = 0;
-    mutable std::vector<Busy> busy_{1};
+    std::vector<Busy> busy_{1};
     int passes_since_balance_ = 0;
 };
 

@@ -43,8 +43,17 @@ void ParticleTeam::refresh_neighbors() {
 
 void ParticleTeam::compute_forces(const ContactModel& model, double strain_rate, double drag) {
     store_copies();
-    jamdem::compute_forces(model, box_, strain_rate, drag, neighbors_.pairs(), particles_,
-                           schedule_, team_);
+    // Each thread clears and writes only its own particles' forces: no barrier inside.
+    schedule_.begin_pass(neighbors_.pairs());
+    Vec3* const force = particles_.force.data();
+    run_team(team_, model, [&](const auto& law, int thread) {
+        const PairKernel kernel(law, model.table, box_, strain_rate, drag, neighbors_.pairs(),
+                                particles_, force);
+        const ForceSchedule::Share share = schedule_.share(thread);
+        const ParticleRange mine = schedule_.particles_of(share);
+        for (Index i = mine.first; i < mine.end; ++i) force[i] = {};
+        force_pass(kernel, schedule_, share);
+    });
 }
 
 void ParticleTeam::send(const Lane& lane) {

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "jamdem/config/run_config.hpp"
-#include "jamdem/dynamics/forces.hpp"
+#include "jamdem/dynamics/force_pass.hpp"
 #include "jamdem/dynamics/thread_views.hpp"
 #include "jamdem/neighbor/verlet_list.hpp"
 
@@ -46,6 +46,8 @@ public:
     const PeriodicBox& box() const { return box_; }
     const VerletList& neighbors() const { return neighbors_; }
     const ForceSchedule& schedule() const { return schedule_; }
+    /// Inside a pass: the schedule that times each thread's work (its own entry only).
+    ForceSchedule& schedule() { return schedule_; }
     int threads() const { return team_.size(); }
     /// Two-thread passes on the copies and in place so far (summary.json reports them).
     std::uint64_t passes_on_copies() const { return passes_on_copies_; }
@@ -59,7 +61,7 @@ public:
     void compute_forces(const ContactModel& model, double strain_rate, double drag);
     /// Contact totals of the current particles (reads them only).
     ForceTotals measure(const ContactModel& model, double strain_rate) {
-        return measure_contacts(model, box_, strain_rate, neighbors_.pairs(), particles());
+        return measure_contacts(model, box_, neighbors_.pairs(), particles(), strain_rate);
     }
 
     /// One thread of a pass: its share of the slabs and the arrays it steps on.
@@ -71,7 +73,7 @@ public:
         Particles* shared = nullptr;  // forces, radii, masses, species (not its positions)
     };
     /// The particles a lane steps.
-    ForceSchedule::ParticleRange own(const Lane& lane) const {
+    ParticleRange own(const Lane& lane) const {
         return schedule_.particles_of(lane.share);
     }
 

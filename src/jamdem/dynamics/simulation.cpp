@@ -39,7 +39,7 @@ Simulation::Simulation(SimulationState state, ContactModel model, SimulationPara
 // is still pending, the half kick, drift, affine scaling (by exactly 1 at rest), forces cleared
 // for the pass; positions and velocities those given (the shared arrays, or the thread's copy).
 // Returns their two largest moves since the inner list.
-LargestDisplacements Simulation::kick_and_drift(ForceSchedule::ParticleRange range, double dt,
+LargestDisplacements Simulation::kick_and_drift(ParticleRange range, double dt,
                                                double scale, bool settle, Vec3* force,
                                                const double* inv_mass, Vec3* velocity,
                                                Vec3* position) const {
@@ -94,7 +94,7 @@ void Simulation::step(double strain_rate) {
     // velocities are swept once per step instead of twice.
     const bool settle = kick_pending_;
     team_.pass(model_, [&](const auto& law, ParticleTeam::Lane& lane) {
-        const ForceSchedule& schedule = team_.schedule();
+        ForceSchedule& schedule = team_.schedule();
         Particles& shared = *lane.shared;
         LargestDisplacements moved;
         schedule.timed(lane.share, [&] {
@@ -106,7 +106,7 @@ void Simulation::step(double strain_rate) {
         const PairKernel kernel(law, model_.table, box, strain_rate, params_.drag,
                                 team_.neighbors().pairs(), shared, lane.position, lane.velocity,
                                 shared.force.data());
-        kernel.forces(schedule, lane.share);
+        force_pass(kernel, schedule, lane.share);
     });
     kick_pending_ = true;
     strain_rate_ = strain_rate;

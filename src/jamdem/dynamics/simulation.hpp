@@ -102,7 +102,7 @@ public:
 
 private:
     // One thread's particles at the start of a step (see step()).
-    LargestDisplacements kick_and_drift(ForceSchedule::ParticleRange range, double dt,
+    LargestDisplacements kick_and_drift(ParticleRange range, double dt,
                                         double scale, bool settle, Vec3* force,
                                         const double* inv_mass, Vec3* velocity,
                                         Vec3* position) const;

@@ -27,7 +27,7 @@ void ThreadViews::plan(const ForceSchedule& schedule) {
     for (int to = 0; to < threads_; ++to) {
         const std::vector<Index>& reads = schedule.reads_of(schedule.share(to));
         for (int from = 0; from < threads_; ++from) {
-            const ForceSchedule::ParticleRange own = own_[static_cast<std::size_t>(from)];
+            const ParticleRange own = own_[static_cast<std::size_t>(from)];
             // reads is sorted and a sender's particles are contiguous.
             const auto first = std::lower_bound(reads.begin(), reads.end(), own.first);
             const auto last = std::lower_bound(first, reads.end(), own.end);
@@ -48,7 +48,7 @@ void ThreadViews::copy(int thread, const Particles& p) {
 
 void ThreadViews::store(int thread, Particles& p) const {
     const View& v = views_[static_cast<std::size_t>(thread)];
-    const ForceSchedule::ParticleRange own = own_[static_cast<std::size_t>(thread)];
+    const ParticleRange own = own_[static_cast<std::size_t>(thread)];
     std::copy(v.position.begin() + own.first, v.position.begin() + own.end,
               p.position.begin() + own.first);
     std::copy(v.velocity.begin() + own.first, v.velocity.begin() + own.end,

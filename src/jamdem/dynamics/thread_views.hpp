@@ -60,7 +60,7 @@ private:
     }
 
     int threads_ = 0;
-    std::vector<ForceSchedule::ParticleRange> own_;  // per thread, as planned
+    std::vector<ParticleRange> own_;  // per thread, as planned
     std::vector<View> views_;
     std::vector<Channel> channels_;  // threads × threads, [from][to]
     std::uint64_t version_ = 0;

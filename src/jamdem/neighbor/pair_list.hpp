@@ -20,6 +20,12 @@
 
 namespace jamdem {
 
+/// Listed pair k of particle i: its partner is neighbors[k].
+struct ListedPair {
+    Index i = 0;
+    Index k = 0;
+};
+
 struct PairList {
     std::vector<Index> offsets{0};
     std::vector<Index> neighbors;

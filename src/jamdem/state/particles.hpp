@@ -16,6 +16,13 @@ namespace jamdem {
 using Index = std::uint32_t;
 using Species = std::uint8_t;
 
+/// The particles [first, end) of an array.
+struct ParticleRange {
+    Index first = 0;
+    Index end = 0;
+    bool contains(Index i) const { return i - first < end - first; }  // unsigned wrap
+};
+
 struct Particles {
     std::vector<Vec3> position;     // [m]
     std::vector<Vec3> velocity;     // [m/s], non-affine (peculiar) part under box deformation

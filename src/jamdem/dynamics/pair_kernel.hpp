@@ -1,21 +1,19 @@
 #pragma once
-/// The pair-force loop, written once for every contact law (HOOMD's PotentialPair<Evaluator>).
-/// Separations come from the list's image codes (neighbor/pair_list.hpp), so positions may be
-/// unwrapped by up to the skin since the last list build.
-/// For each listed pair with overlap α = R_i + R_j − |r_ij| > 0 it applies +F to i and −F to j,
-/// so total momentum is conserved to round-off, then adds the background drag −γ_b v.
-/// The overlap rate includes the affine part of the deformation: with r_ij = x_i − x_j and an
-/// isotropic true strain rate ε̇, dα/dt = −n̂·(v_i − v_j) − ε̇ |r_ij|.
+/// The pair force, written once for every contact law (HOOMD's PotentialPair<Evaluator>), and
+/// the loops over a pair list that apply it: PairKernel. Separations come from the list's image
+/// codes (neighbor/pair_list.hpp), so positions may be unwrapped by up to the skin since the
+/// last list build. For each listed pair with overlap α = R_i + R_j − |r_ij| > 0 it applies +F
+/// to i and −F to j, so total momentum is conserved to round-off, then adds the background drag
+/// −γ_b v. The overlap rate includes the affine part of the deformation: with r_ij = x_i − x_j
+/// and an isotropic true strain rate ε̇, dα/dt = −n̂·(v_i − v_j) − ε̇ |r_ij|.
+/// Nothing here knows about threads: dynamics/force_pass.hpp runs the kernel on a ForceSchedule.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <span>
 #include <variant>
-#include <vector>
 
 #include "jamdem/contact/contact_law.hpp"
-#include "jamdem/core/error.hpp"
-#include "jamdem/core/flush_denormals.hpp"
-#include "jamdem/core/thread_team.hpp"
-#include "jamdem/dynamics/force_schedule.hpp"
 #include "jamdem/neighbor/pair_list.hpp"
 
 namespace jamdem {
@@ -28,6 +26,26 @@ struct ForceTotals {
     double force_sum = 0.0;         // Σ |f_ij| over contacts [N]
     double max_relative_overlap = 0.0;  // max α / min(R_i, R_j)
 };
+
+/// The normal contact of spheres i and j at separation d = x_i − x_j (the listed image), with
+/// r² = |d|² < (R_i + R_j)²: the law's force at the overlap and its rate. The one place the
+/// pair's arithmetic is written: the pair loops below and analysis (contact_forces) call it.
+struct NormalContact {
+    double r = 0.0;
+    double inverse_r = 0.0;
+    double overlap = 0.0;
+    double force = 0.0;  // along d: positive = repulsive [N]
+};
+template <class Law>
+inline NormalContact normal_contact(const Law& law, const PairCoefficients& c, const Vec3& d,
+                                    double r2, double sum_radii, const Vec3& relative_velocity,
+                                    double strain_rate) {
+    const double r = std::sqrt(r2);
+    const double inverse_r = 1.0 / r;
+    const double overlap = sum_radii - r;
+    const double rate = -dot(d, relative_velocity) * inverse_r - strain_rate * r;
+    return {r, inverse_r, overlap, law.force(c, overlap, rate)};
+}
 
 /// The one pair kernel. PairMode::forces adds the contact forces of particle i's listed pairs
 /// to F_i and F_j, and −γ_b v_i to F_i, for the integrator; PairMode::measure writes nothing
@@ -58,7 +76,7 @@ public:
     /// Members are copied to locals first: through the team's shared data the compiler would
     /// otherwise reload them after every force store.
     template <PairMode kMode>
-    ForceTotals particles(Index first, Index end, ForceSchedule::ParticleRange writes) const {
+    ForceTotals particles(Index first, Index end, ParticleRange writes) const {
         constexpr bool kMeasure = kMode == PairMode::measure;
         const Law law = law_;
         const double strain_rate = strain_rate_;
@@ -85,21 +103,18 @@ public:
                 const double sum_radii = radius_i + radius[j];
                 const double r2 = norm2(d);
                 if (r2 >= sum_radii * sum_radii) continue;
-                const double r = std::sqrt(r2);
-                const double inverse_r = 1.0 / r;
-                const double overlap = sum_radii - r;
-                const double rate = -dot(d, vi - velocity[j]) * inverse_r - strain_rate * r;
                 const PairCoefficients& c = table_(si, species[j]);
-                const double f = law.force(c, overlap, rate);
+                const NormalContact n =
+                    normal_contact(law, c, d, r2, sum_radii, vi - velocity[j], strain_rate);
                 if constexpr (kMeasure) {
-                    totals.potential_energy += law.energy(c, overlap);
-                    totals.virial += f * r;
-                    totals.force_sum += std::abs(f);
+                    totals.potential_energy += law.energy(c, n.overlap);
+                    totals.virial += n.force * n.r;
+                    totals.force_sum += std::abs(n.force);
                     ++totals.contacts;
                     totals.max_relative_overlap = std::max(
-                        totals.max_relative_overlap, overlap / std::min(radius_i, radius[j]));
+                        totals.max_relative_overlap, n.overlap / std::min(radius_i, radius[j]));
                 } else {
-                    const Vec3 fij = d * (f * inverse_r);
+                    const Vec3 fij = d * (n.force * n.inverse_r);
                     fi += fij;
                     if (writes.contains(j)) force[j] -= fij;
                 }
@@ -109,32 +124,11 @@ public:
         return totals;
     }
 
-    /// One thread's force pass, after the forces of its particles were zeroed: its slabs and
-    /// their ghosts in the schedule's order (dynamics/force_schedule.hpp). Inlined into the
-    /// step's team, so that the one-thread pair loop is compiled in place (jamdem_bench).
-    [[gnu::always_inline]] void forces(const ForceSchedule& schedule,
-                                       const ForceSchedule::Share& share) const {
-        const ForceSchedule::ParticleRange own = schedule.particles_of(share);
-        const ForceSchedule::ParticleRange everyone{0, schedule.slab_start(schedule.slab_count())};
-        schedule.run(share, [&](const ForceSchedule::Visit& v) {
-            if (v.role == SlabRole::ghost) {
-                ghost_pairs(schedule, share, v);
-            } else {
-                particles<PairMode::forces>(schedule.slab_start(v.slab),
-                                            schedule.slab_start(v.slab + 1),
-                                            v.role == SlabRole::border ? own : everyone);
-            }
-        });
-    }
-
-    /// A ghost slab's pairs into the thread's own particles: −F to j only. The pair force is
-    /// written out as in particles(), term for term, so that both ends of a pair across a
-    /// thread border get the same bits (the thread-count determinism tests hold the two
-    /// equal); it is not shared with particles() and not inlined, so that the plain loop's code
-    /// stays what the compiler makes of it alone (jamdem_bench's one-thread cases).
-    [[gnu::noinline]] void ghost_pairs(const ForceSchedule& schedule,
-                                       const ForceSchedule::Share& share,
-                                       const ForceSchedule::Visit& ghost) const {
+    /// Listed pairs (i, k) applied to j = neighbors[k] only, −F: a thread's share of the pairs
+    /// whose i another thread owns (dynamics/force_schedule.hpp). Each term is the one
+    /// particles() gives the pair, so both ends of a pair across a thread border get the same
+    /// bits.
+    void pairs_into_partners(std::span<const ListedPair> pairs) const {
         const Law law = law_;
         const double strain_rate = strain_rate_;
         const Vec3* const position = position_;
@@ -145,20 +139,17 @@ public:
         const std::uint8_t* const image = image_;
         const std::array<Vec3, 27> shift = shift_;
         Vec3* const force = force_;
-        for (const ForceSchedule::ListedPair& p : schedule.ghost_pairs(share, ghost)) {
+        for (const ListedPair& p : pairs) {
             const Index i = p.i, k = p.k;
             const Index j = neighbors[k];
             const Vec3 d = position[i] - position[j] + shift[image[k]];
             const double sum_radii = radius[i] + radius[j];
             const double r2 = norm2(d);
             if (r2 >= sum_radii * sum_radii) continue;
-            const double r = std::sqrt(r2);
-            const double inverse_r = 1.0 / r;
-            const double overlap = sum_radii - r;
-            const double rate = -dot(d, velocity[i] - velocity[j]) * inverse_r - strain_rate * r;
-            const PairCoefficients& c = table_(species[i], species[j]);
-            const double f = law.force(c, overlap, rate);
-            force[j] -= d * (f * inverse_r);
+            const NormalContact n = normal_contact(law, table_(species[i], species[j]), d, r2,
+                                                   sum_radii, velocity[i] - velocity[j],
+                                                   strain_rate);
+            force[j] -= d * (n.force * n.inverse_r);
         }
     }
 
@@ -178,42 +169,26 @@ private:
     Vec3* force_;
 };
 
-/// Runs body(law, thread) on each thread of `team`, the contact law of `model` resolved once
-/// outside it, with subnormals flushed (core/flush_denormals.hpp).
-template <class Body>
-void run_team(ThreadTeam& team, const ContactModel& model, Body&& body) {
+/// Forces for the integrator on all particles, in index order on the calling thread:
+/// F_i = Σ_j contact forces − γ_b v_i at strain rate ε̇ and drag γ_b (a Simulation's threads
+/// take the same terms in the ForceSchedule's order: equal to round-off).
+inline void compute_forces(const ContactModel& model, const PeriodicBox& box, const PairList& list,
+                           Particles& p, double strain_rate = 0.0, double drag = 0.0) {
     std::visit(
         [&](const auto& law) {
-            team.run([&](int thread) {
-                const ScopedFlushDenormals flush;
-                body(law, thread);
-            });
+            for (Vec3& f : p.force) f = {};
+            const PairKernel kernel(law, model.table, box, strain_rate, drag, list, p,
+                                    p.force.data());
+            const auto n = static_cast<Index>(list.offsets.size() - 1);
+            kernel.template particles<PairMode::forces>(0, n, {0, n});
         },
         model.law);
 }
 
-/// Forces for the integrator: F_i = Σ_j contact forces − γ_b v_i, on the schedule's threads
-/// (`team` has as many). Each thread clears and writes only its own particles' forces, so the
-/// pass needs no barrier.
-inline void compute_forces(const ContactModel& model, const PeriodicBox& box, double strain_rate,
-                           double drag, const PairList& list, Particles& p,
-                           ForceSchedule& schedule, ThreadTeam& team) {
-    JAMDEM_ASSERT(team.size() == schedule.threads());
-    schedule.begin_pass(list);
-    Vec3* const force = p.force.data();
-    run_team(team, model, [&](const auto& law, int thread) {
-        const PairKernel kernel(law, model.table, box, strain_rate, drag, list, p, force);
-        const ForceSchedule::Share share = schedule.share(thread);
-        const ForceSchedule::ParticleRange mine = schedule.particles_of(share);
-        for (Index i = mine.first; i < mine.end; ++i) force[i] = {};
-        kernel.forces(schedule, share);
-    });
-}
-
 /// Contact totals of a state; reads the particles only.
 inline ForceTotals measure_contacts(const ContactModel& model, const PeriodicBox& box,
-                                    double strain_rate, const PairList& list,
-                                    const Particles& p) {
+                                    const PairList& list, const Particles& p,
+                                    double strain_rate = 0.0) {
     return std::visit(
         [&](const auto& law) {
             const PairKernel kernel(law, model.table, box, strain_rate, 0.0, list, p, nullptr);
