@@ -21,6 +21,7 @@ add_library(jamdem_core
   jamdem/dynamics/simulation.cpp
   jamdem/io/config.cpp
   jamdem/io/config_schema.cpp
+  jamdem/io/config_writer.cpp
   jamdem/io/file_lock.cpp
   jamdem/io/lammps_data.cpp
   jamdem/io/lammps_dump.cpp

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # docs/config.md's key table is what `jamdem config --list` prints (both come from the one
-# table of keys in src/jamdem/io/config.cpp), and `jamdem config` prints a config that reads
+# table of keys in src/jamdem/io/config_schema.cpp), and `jamdem config` prints a config that reads
 # back as itself. Usage: config_doc_test.sh JAMDEM REPO_ROOT
 source "$(dirname "$0")/common.sh" "$1"
 repo=$2

@@ -1,6 +1,7 @@
 #pragma once
 /// TOML ↔ RunConfig. One table of keys (section, name, member, type, range, unit, meaning, in
-/// config.cpp) drives the parser, the printer, the enum names and the documentation table.
+/// config_schema.cpp) drives the parser (config.cpp), the printer and the documentation table
+/// (config_writer.cpp) and the enum names.
 /// Every key of the file must be known, and every value in range; errors are InputError with
 /// one line naming the file, the key (as section.key) and the allowed range.
 /// `overrides` are "section.key=value" strings (value in TOML syntax) applied over the file,
