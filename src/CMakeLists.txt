@@ -31,13 +31,17 @@ add_library(jamdem_core
   jamdem/neighbor/hgrid.cpp
   jamdem/neighbor/spatial_order.cpp
   jamdem/neighbor/verlet_list.cpp
+  jamdem/protocol/adaptive_decompression.cpp
   jamdem/protocol/bidisperse.cpp
+  jamdem/protocol/branch.cpp
+  jamdem/protocol/branch_cursor.cpp
   jamdem/protocol/checkpoint.cpp
   jamdem/protocol/health.cpp
   jamdem/protocol/relaxation.cpp
   jamdem/protocol/resolved_run.cpp
   jamdem/protocol/run.cpp
   jamdem/protocol/run_directory.cpp
+  jamdem/protocol/run_monitor.cpp
   jamdem/protocol/schedule.cpp
   jamdem/protocol/state_sampler.cpp
   jamdem/protocol/static_state.cpp

@@ -96,7 +96,7 @@ def main():
     summary = json.load(open(os.path.join(jam, "summary.json")))
     dt, tc = summary["time_step"], summary["reference_contact_time"]
 
-    # The schedule, step for step as jamdem's Driver computes it (protocol/run.cpp).
+    # The schedule, step for step as jamdem's branch steps it (protocol/branch.cpp, schedule.cpp).
     with open(os.path.join(jam, "start.data")) as f:
         lines = f.read().splitlines()
     side = float(next(w for w in lines if w.endswith("xlo xhi")).split()[1])

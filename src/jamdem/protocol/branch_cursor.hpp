@@ -1,0 +1,50 @@
+#pragma once
+/// Where the decompression branch (run.hpp) is in its schedule and what it has spent: its
+/// phase, its place on the current ramp or grid, the wall time over sessions and the force
+/// evaluations by phase. The cursor is the protocol's checkpoint block "branch", version 1:
+/// the struct's raw bytes (checkpoint.hpp's raw_block), so a change of its layout is a new
+/// version; format-2 checkpoints held the same 88 bytes. It is plain data and does nothing.
+#include <cstdint>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "jamdem/protocol/checkpoint.hpp"
+#include "jamdem/protocol/schedule.hpp"
+
+namespace jamdem {
+
+enum class BranchPhase : std::uint32_t { compress = 0, relax_max = 1, decompress = 2, done = 3 };
+
+/// The phase as a progress line names it.
+const char* phase_name(BranchPhase phase);
+
+struct BranchCursor {
+    BranchPhase phase = BranchPhase::compress;
+    std::uint64_t phase_steps = 0;  // steps of the current ramp so far
+    LogLengthRamp ramp;             // of the compression or the decompression segment
+    std::uint64_t segment = 0;      // decompression segment (quasistatic: index of the last
+                                    // state on the grid φ_max − m Δφ), 1-based
+    double wall_seconds = 0.0;      // accumulated over sessions
+    // Particle force evaluations (steps × N) by phase: the branch's steps, those of the copies
+    // relaxed on workers, and those of coarse intervals redone at delta_phi (discarded).
+    std::uint64_t compression_evaluations = 0;
+    std::uint64_t relaxation_evaluations = 0;  // at φ_max
+    std::uint64_t decompression_evaluations = 0;
+    std::uint64_t discarded_evaluations = 0;
+
+    /// Adds `evaluations` to the counter of the current phase (none once done).
+    void count(std::uint64_t evaluations);
+};
+static_assert(std::is_trivially_copyable_v<BranchCursor> && sizeof(BranchCursor) == 88);
+
+/// summary.json's force evaluations by phase, in its order.
+std::vector<std::pair<std::string, std::uint64_t>> force_evaluations(const BranchCursor& cursor);
+
+/// The cursor as the checkpoint's protocol block, and back (throws InputError naming `origin`
+/// when the block is another protocol's or another version's).
+ProtocolBlock cursor_block(const BranchCursor& cursor);
+BranchCursor read_cursor_block(const ProtocolBlock& block, const std::string& origin);
+
+}  // namespace jamdem
