@@ -4,7 +4,7 @@
 // particle-steps per second (items_per_second). `hash` fingerprints the positions after 200
 // untimed steps, so a "faster" change that alters results shows up beside its timing (and the
 // same hash at every thread count shows that threads do not change a bit).
-// Scaling families: threads and N (the peer packings tiled k × k × k, up to 384 000 particles),
+// Scaling families: threads and N (the peer packings tiled k × k × k, up to 1 296 000 particles),
 // and δ at fixed N = 6000, X_S = 0.3 (jammed packings at φ = 0.80, 0.86 at δ = 0.1, made here by
 // quasistatic jumps with a short FIRE minimisation after each); and what the exchange between
 // two threads costs by itself.
@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <atomic>
 #include <barrier>
+#include <sys/resource.h>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -132,11 +133,34 @@ void peer_benchmark(benchmark::State& state, char name, double size_ratio, doubl
     measure_steps(state, sim, strain_rate);
 }
 
+// Peak resident memory of the process [bytes] (getrusage): per particle only for the largest
+// case run so far, so run a case alone (--benchmark_filter) to read its own.
+double peak_rss_bytes() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return 1024.0 * static_cast<double>(usage.ru_maxrss);
+}
+
 // Arguments: threads, tiles per axis.
 void peer_scaling(benchmark::State& state, char name, double size_ratio) {
     Simulation sim = peer_case(name, size_ratio, static_cast<int>(state.range(0)),
                                static_cast<int>(state.range(1)));
     measure_steps(state, sim, 0.0);
+    state.counters["peak_rss_bytes/N"] =
+        peak_rss_bytes() / static_cast<double>(sim.particles().size());
+}
+
+// Argument: tiles per axis. A fixed, short run of one-thread steps for a profiler that counts
+// rather than times (valgrind --tool=callgrind --cache-sim=yes
+// --toggle-collect='jamdem::Simulation::step*', docs/performance.md): kProfileSteps steps after
+// kProfileWarmUp, both collected.
+constexpr int kProfileWarmUp = 5;
+constexpr int kProfileSteps = 50;
+void peer_profile(benchmark::State& state, char name, double size_ratio) {
+    Simulation sim = peer_case(name, size_ratio, 1, static_cast<int>(state.range(0)));
+    sim.run(kProfileWarmUp);
+    for (auto _ : state) sim.step();
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(sim.particles().size()));
 }
 
 // Arguments: tiles per axis. The speedup of two threads over one, measured so that it holds on
@@ -339,6 +363,7 @@ BENCHMARK_CAPTURE(peer_benchmark, c, 'c', 1.0, 0.0)->MinTime(3.0)->Unit(benchmar
 BENCHMARK_CAPTURE(peer_benchmark, a_deform, 'a', 0.15, -10.0)->MinTime(3.0)->Unit(benchmark::kMillisecond);
 
 using jamdem::peer_scaling;
+using jamdem::peer_profile;
 using jamdem::delta_scaling;
 using jamdem::thread_speedup;
 using jamdem::exchange_cost;
@@ -346,11 +371,15 @@ using jamdem::exchange_paths;
 
 // Threads × N on the peer packings (c) δ = 1 and (a) δ = 0.15, tiled k³ times.
 BENCHMARK_CAPTURE(peer_scaling, c, 'c', 1.0)
-    ->ArgsProduct({{1, 2}, {1, 2, 3, 4}})->ArgNames({"threads", "tiles"})
+    ->ArgsProduct({{1, 2}, {1, 2, 3, 4, 6}})->ArgNames({"threads", "tiles"})
     ->MinTime(2.0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(peer_scaling, a, 'a', 0.15)
-    ->ArgsProduct({{1, 2}, {1, 2, 3}})->ArgNames({"threads", "tiles"})
+    ->ArgsProduct({{1, 2}, {1, 2, 3, 6}})->ArgNames({"threads", "tiles"})
     ->MinTime(2.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(peer_profile, c, 'c', 1.0)->Arg(1)->Arg(3)->Arg(6)->ArgName("tiles")
+    ->Iterations(jamdem::kProfileSteps)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(peer_profile, a, 'a', 0.15)->Arg(1)->Arg(3)->Arg(6)->ArgName("tiles")
+    ->Iterations(jamdem::kProfileSteps)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(thread_speedup, c, 'c', 1.0)->Arg(1)->Arg(2)->ArgName("tiles")
     ->MinTime(4.0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(thread_speedup, a, 'a', 0.15)->Arg(1)->Arg(2)->ArgName("tiles")
