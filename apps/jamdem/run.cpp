@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <string>
 
 #include "commands.hpp"
 #include "describe.hpp"
@@ -51,10 +52,26 @@ void run_command(const RunOptions& options) {
         return;
     }
     std::size_t converged = 0;
-    for (const auto& s : outcome.states) converged += s.converged ? 1 : 0;
+    std::string unconverged;
+    for (const auto& s : outcome.states) {
+        if (s.converged) {
+            ++converged;
+        } else {
+            unconverged += fmt::format("{}{:.4f}", unconverged.empty() ? "" : ", ", s.phi);
+        }
+    }
     fmt::print("{} {} static states ({} converged) in {}; results in {}/\n",
                outcome.resumed ? "resumed and finished:" : "finished:", outcome.states.size(),
                converged, clock(outcome.wall_seconds), config.output.directory);
+    // A state stopped at the step limit is not a static state: near φ_J^c its n_S is too high
+    // (docs/results.md), and the branch analysis reads it as one all the same.
+    if (converged < outcome.states.size()) {
+        fmt::print(stderr,
+                   "warning: {} static states stopped at relaxation.max_steps = {} before "
+                   "converging (phi = {}): their contacts and n_L, n_S are not those of a "
+                   "static state; raise relaxation.max_steps\n",
+                   outcome.states.size() - converged, config.relaxation.max_steps, unconverged);
+    }
     fmt::print("{}", format_branch(outcome.branch));
 }
 

@@ -34,6 +34,20 @@ out=$("$jamdem" run -q "$configs/quickstart.toml" -o "$work/overlap" --set syste
     && grep -q "compression_rate" <<<"$out" && echo "ok: run going wrong -> $out" \
     || fail "overlap stop: rc $rc: $out"
 
+# States stopped at relaxation.max_steps are counted, and a warning names the key and their φ.
+out=$("$jamdem" run -q "$configs/energy_minimisation.toml" -o "$work/capped" \
+      --set system.particles=300 --set protocol.phi_end=0.70 --set relaxation.max_steps=200 \
+      2>&1 >"$work/capped.out"); rc=$?
+summary=$(grep "^finished:" "$work/capped.out")
+read -r states converged < <(sed -E 's/^finished: ([0-9]+) static states \(([0-9]+) converged\).*/\1 \2/' \
+                             <<<"$summary")
+[ "$rc" -eq 0 ] && [ "$converged" -lt "$states" ] && grep -q \
+    "^warning: $((states - converged)) static states stopped at relaxation.max_steps = 200 .*phi = 0\.[0-9]" \
+    <<<"$out" && echo "ok: unconverged states warned: $out" || fail "capped states: rc $rc: $out / $summary"
+out=$("$jamdem" run -q "$configs/energy_minimisation.toml" -o "$work/uncapped" \
+      --set system.particles=300 --set protocol.phi_end=0.70 2>&1 >/dev/null)
+grep -q "^warning" <<<"$out" && fail "converged run warned: $out" || echo "ok: converged run, no warning"
+
 # Kill and resume: the same small run, once straight through, once killed after a checkpoint.
 kill_and_resume() {  # kill_and_resume [--early] NAME ARGS...: --early kills at the first
     local early=0      # checkpoint (mid-compression for quasistatic runs), else after a state

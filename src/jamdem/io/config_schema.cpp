@@ -218,7 +218,8 @@ std::vector<Key> make_schema() {
              "a state with E_pot ≤ N × this × k_n d_L² has no force network (and ends a FIRE "
              "minimisation)");
     rel.integer("max_steps", &RelaxationConfig::max_steps, 1, kMaxSteps, "",
-                "give up (state recorded as not converged)");
+                "give up (state recorded as not converged, and `jamdem run` warns: such a state's "
+                "n_L, n_S are not those of a static state, [results.md](results.md))");
     rel.integer("check_every", &RelaxationConfig::check_every, 1, 1000000, "",
                 "steps between checks");
 
