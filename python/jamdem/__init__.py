@@ -18,6 +18,7 @@ Bad input raises ValueError with the message the CLI gives, unreadable or unwrit
 OSError, a run going wrong jamdem.SimulationError (a RuntimeError).
 """
 import os
+import warnings
 
 import numpy as np
 
@@ -241,7 +242,15 @@ def run(config=None, directory=None, progress=None):
     if directory is not None:
         sets.append(f"output.directory={_config.toml_value(os.fspath(directory), 'directory')}")
     raw = _jamdem.run(path, sets, progress)
-    return RunResult(raw["directory"], raw)
+    result = RunResult(raw["directory"], raw)
+    stopped = result.states["phi"][result.states["converged"] == 0]
+    if len(stopped):
+        # As `jamdem run` says it: such a state is not static (docs/results.md).
+        warnings.warn(f"{len(stopped)} static states stopped at relaxation.max_steps before "
+                      f"converging (phi = {', '.join(f'{p:.4f}' for p in stopped)}): their "
+                      "contacts and n_L, n_S are not those of a static state; raise "
+                      "relaxation.max_steps", RuntimeWarning, stacklevel=2)
+    return result
 
 
 def sweep(config, directory=None, jobs=1, progress=None):

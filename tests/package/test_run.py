@@ -51,6 +51,16 @@ def test_run_equals_the_cli(cli_run, tmp_path):
     assert jamdem.jamming_point(r.states) == r.jamming
 
 
+def test_states_stopped_at_the_step_limit_warn(tmp_path):
+    capped = {**SMALL_RUN, "relaxation": {"method": "fire", "max_steps": 100},
+              "protocol": {**SMALL_RUN["protocol"], "kind": "quasistatic"}}
+    with pytest.warns(RuntimeWarning, match="relaxation.max_steps") as caught:
+        r = jamdem.run(capped, tmp_path / "capped")
+    stopped = int(np.sum(r.states["converged"] == 0))
+    assert stopped > 0
+    assert str(caught[0].message).startswith(f"{stopped} static states stopped")
+
+
 def test_ctrl_c_stops_and_the_same_call_resumes(cli_run, tmp_path):
     d = tmp_path / "interrupted"
     seen = []
