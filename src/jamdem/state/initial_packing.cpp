@@ -43,10 +43,16 @@ Snapshot random_packing(const std::vector<ParticleKind>& kinds, double phi, doub
     Snapshot out{{}, PeriodicBox({side, side, side})};
 
     // One grid of cells at least 2 R_max wide: a particle checks the cells its reach
-    // R_i + R_max overlaps.
+    // R_i + R_max overlaps. Each cell keeps its particles' positions and radii itself, so that
+    // a check reads one buffer per cell instead of one random place in the particle arrays per
+    // neighbour (at 10⁶ particles those are cache misses, one per neighbour).
+    struct Placed {
+        Vec3 position;
+        double radius;
+    };
     const int cells = std::max(1, static_cast<int>(side / (2.0 * max_radius)));
     const double cell_size = side / cells;
-    std::vector<std::vector<Index>> grid(static_cast<std::size_t>(cells) * cells * cells);
+    std::vector<std::vector<Placed>> grid(static_cast<std::size_t>(cells) * cells * cells);
     auto cell_of = [&](double x) { return std::min(cells - 1, static_cast<int>(x / cell_size)); };
     auto wrap_cell = [&](int c) { return ((c % cells) + cells) % cells; };
 
@@ -67,9 +73,9 @@ Snapshot random_packing(const std::vector<ParticleKind>& kinds, double phi, doub
                         const auto cell = static_cast<std::size_t>(
                             (wrap_cell(cz + dz) * cells + wrap_cell(cy + dy)) * cells +
                             wrap_cell(cx + dx));
-                        for (Index j : grid[cell]) {
-                            const Vec3 d = out.box.minimum_image(r - out.particles.position[j]);
-                            const double contact = kind.radius + out.particles.radius[j];
+                        for (const Placed& other : grid[cell]) {
+                            const Vec3 d = out.box.minimum_image(r - other.position);
+                            const double contact = kind.radius + other.radius;
                             if (norm2(d) < contact * contact) {
                                 free = false;
                                 break;
@@ -84,7 +90,7 @@ Snapshot random_packing(const std::vector<ParticleKind>& kinds, double phi, doub
                                              rng.uniform(-speed, speed),
                                              rng.uniform(-speed, speed)};
             grid[static_cast<std::size_t>((cz * cells + cy) * cells + cx)].push_back(
-                static_cast<Index>(n));
+                {r, kind.radius});
             placed = true;
         }
         if (!placed) {
