@@ -31,7 +31,7 @@ def cli_path():
 
 def cli(*args):
     """Runs the CLI; returns its stdout, failing the test on a non-zero exit."""
-    r = subprocess.run([cli_path(), *map(str, args)], capture_output=True, text=True,
+    r = subprocess.run([cli_path(), *map(str, args)], capture_output=True, encoding="utf-8",
                        timeout=600)
     assert r.returncode == 0, r.stderr
     return r.stdout
@@ -43,9 +43,9 @@ def cli_analyze(path, tmp_path, *args):
     return json.loads(out.read_text())
 
 
-def cli_small_run(directory):
-    """The CLI's run of SMALL_RUN in `directory`."""
-    sets = []
+def cli_small_run(directory, *extra):
+    """The CLI's run of SMALL_RUN in `directory`, with `extra` arguments (--set ...)."""
+    sets = list(extra)
     for section, table in SMALL_RUN.items():
         for key, value in table.items():
             sets += ["--set", f"{section}.{key}={value}"]

@@ -51,6 +51,29 @@ def test_vtk_snapshot_shows_its_arrays_at_reader_defaults(run_dir):
     assert again.phi == state["phi"]
 
 
+def test_compressed_snapshots_hold_the_same_values(run_dir, tmp_path):
+    # output.snapshot_format = compressed: the same run's snapshots as dump.gz, data.gz and a
+    # binary VTK file, read by the same readers to the same values, and smaller.
+    packed = tmp_path / "compressed"
+    cli_small_run(packed, "--set", "output.snapshot_format=compressed")
+    text, binary = run_dir / "snapshots", packed / "snapshots"
+    assert sorted(p.name for p in binary.iterdir()) == sorted(
+        p.name + ".gz" if p.suffix in (".dump", ".data") else p.name for p in text.iterdir())
+    a, b = read_vtk(text / "state_0005.vtk"), read_vtk(binary / "state_0005.vtk")
+    np.testing.assert_array_equal(vtk_to_numpy(a.GetPoints().GetData()),
+                                  vtk_to_numpy(b.GetPoints().GetData()))
+    assert b.GetNumberOfVerts() == a.GetNumberOfVerts()
+    for name in ["radius", "species", "velocity", "contacts", "rattler"]:
+        np.testing.assert_array_equal(vtk_to_numpy(a.GetPointData().GetArray(name)),
+                                      vtk_to_numpy(b.GetPointData().GetArray(name)))
+    plain = jamdem.read_lammps_dump(text / "state_0005.dump")
+    gz = jamdem.read_lammps_dump(binary / "state_0005.dump.gz")
+    np.testing.assert_array_equal(plain.positions, gz.positions)
+    np.testing.assert_array_equal(plain.velocities, gz.velocities)
+    assert (binary / "state_0005.dump.gz").stat().st_size < (text / "state_0005.dump").stat().st_size / 2
+    assert (binary / "state_0005.vtk").stat().st_size < (text / "state_0005.vtk").stat().st_size
+
+
 def test_dump_snapshot_has_the_same_columns(run_dir):
     with open(run_dir / "snapshots" / "state_0005.dump") as f:
         header = [line for line in f if line.startswith("ITEM: ATOMS")][0]

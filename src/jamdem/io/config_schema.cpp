@@ -237,6 +237,12 @@ std::vector<Key> make_schema() {
                 "steps between checkpoints (also at phase ends)");
     out.integer("snapshot_every", &OutputConfig::snapshot_every, 0, kMaxCount, "",
                 "every k-th static state gets a dump and a VTK file (0: none)");
+    out.choice("snapshot_format", &OutputConfig::snapshot_format,
+               std::array{std::pair{SnapshotFormat::text, "text"},
+                          std::pair{SnapshotFormat::compressed, "compressed"}},
+               "text: dump, data and VTK files in ASCII; compressed: dump.gz and data.gz (about "
+               "a third of the size) and VTK in binary (read without parsing), for large "
+               "packings");
     out.integer("threads", &OutputConfig::threads, 0, 1024, "",
                 "relaxation workers; 0 = hardware threads divided by `dynamics.threads` (at "
                 "least 1; near φ_J the branch mostly waits for them); results do not depend on "

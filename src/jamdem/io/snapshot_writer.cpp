@@ -2,6 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <initializer_list>
 #include <iterator>
 #include <vector>
 
@@ -31,7 +35,20 @@ std::string lammps_dump_text(const Snapshot& s, const StateAnalysis& a, std::uin
     return fmt::to_string(out);
 }
 
-std::string vtk_text(const Snapshot& s, const StateAnalysis& a) {
+namespace {
+
+// Legacy VTK writes binary data big-endian.
+template <class T>
+void put_big_endian(fmt::memory_buffer& out, T value) {
+    unsigned char bytes[sizeof(T)];
+    std::memcpy(bytes, &value, sizeof(T));
+    if constexpr (std::endian::native == std::endian::little) std::reverse(bytes, bytes + sizeof(T));
+    out.append(bytes, bytes + sizeof(T));
+}
+
+// The legacy VTK polydata file, its arrays as text or as big-endian binary: one writer for
+// both, so that the two carry the same values in the same order.
+std::string vtk(const Snapshot& s, const StateAnalysis& a, bool binary) {
     JAMDEM_ASSERT(a.contact_network.degree.size() == s.particles.size() &&
                   a.rattler.size() == s.particles.size());
     const Particles& p = s.particles;
@@ -39,30 +56,68 @@ std::string vtk_text(const Snapshot& s, const StateAnalysis& a) {
     const std::size_t n = p.size();
     fmt::memory_buffer out;
     auto put = std::back_inserter(out);
-    fmt::format_to(put,
-                   "# vtk DataFile Version 3.0\njamdem snapshot\nASCII\nDATASET POLYDATA\n"
-                   "POINTS {} double\n",
-                   n);
+    auto reals = [&](std::initializer_list<double> values) {  // one row
+        const double* const last = values.end() - 1;
+        for (const double* x = values.begin(); x != values.end(); ++x) {
+            if (binary) {
+                put_big_endian(out, *x);
+            } else {
+                fmt::format_to(put, "{:.17g}{}", *x, x == last ? "\n" : " ");
+            }
+        }
+    };
+    auto integer = [&](std::int32_t k) {
+        if (binary) {
+            put_big_endian(out, k);
+        } else {
+            fmt::format_to(put, "{}\n", k);
+        }
+    };
+    auto end_block = [&] {
+        if (binary) out.push_back('\n');
+    };
+    fmt::format_to(put, "# vtk DataFile Version 3.0\njamdem snapshot\n{}\nDATASET POLYDATA\n"
+                   "POINTS {} double\n", binary ? "BINARY" : "ASCII", n);
     for (std::size_t i : order) {
         const Vec3 r = s.box.wrap(p.position[i]);
-        fmt::format_to(put, "{:.17g} {:.17g} {:.17g}\n", r.x, r.y, r.z);
+        reals({r.x, r.y, r.z});
     }
+    end_block();
     fmt::format_to(put, "VERTICES {} {}\n", n, 2 * n);
-    for (std::size_t k = 0; k < n; ++k) fmt::format_to(put, "1 {}\n", k);
+    for (std::size_t k = 0; k < n; ++k) {
+        if (binary) {
+            put_big_endian(out, std::int32_t{1});
+            put_big_endian(out, static_cast<std::int32_t>(k));
+        } else {
+            fmt::format_to(put, "1 {}\n", k);
+        }
+    }
+    end_block();
     fmt::format_to(put, "POINT_DATA {}\nFIELD FieldData 5\nradius 1 {} double\n", n, n);
-    for (std::size_t i : order) fmt::format_to(put, "{:.17g}\n", p.radius[i]);
+    for (std::size_t i : order) reals({p.radius[i]});
+    end_block();
     fmt::format_to(put, "species 1 {} int\n", n);
-    for (std::size_t i : order) fmt::format_to(put, "{}\n", int(p.species[i]));
+    for (std::size_t i : order) integer(p.species[i]);
+    end_block();
     fmt::format_to(put, "velocity 3 {} double\n", n);
     for (std::size_t i : order) {
         const Vec3& v = p.velocity[i];
-        fmt::format_to(put, "{:.17g} {:.17g} {:.17g}\n", v.x, v.y, v.z);
+        reals({v.x, v.y, v.z});
     }
+    end_block();
     fmt::format_to(put, "contacts 1 {} int\n", n);
-    for (std::size_t i : order) fmt::format_to(put, "{}\n", a.contact_network.degree[i]);
+    for (std::size_t i : order) integer(static_cast<std::int32_t>(a.contact_network.degree[i]));
+    end_block();
     fmt::format_to(put, "rattler 1 {} int\n", n);
-    for (std::size_t i : order) fmt::format_to(put, "{}\n", int(a.rattler[i]));
+    for (std::size_t i : order) integer(a.rattler[i]);
+    end_block();
     return fmt::to_string(out);
 }
+
+}  // namespace
+
+std::string vtk_text(const Snapshot& s, const StateAnalysis& a) { return vtk(s, a, false); }
+
+std::string vtk_binary(const Snapshot& s, const StateAnalysis& a) { return vtk(s, a, true); }
 
 }  // namespace jamdem

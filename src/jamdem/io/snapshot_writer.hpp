@@ -21,5 +21,8 @@ namespace jamdem {
 std::string lammps_dump_text(const Snapshot& snapshot, const StateAnalysis& analysis,
                              std::uint64_t timestep);
 std::string vtk_text(const Snapshot& snapshot, const StateAnalysis& analysis);
+/// The same file with its arrays in binary (legacy VTK "BINARY": big-endian doubles and 32-bit
+/// ints): read without parsing, every value exact.
+std::string vtk_binary(const Snapshot& snapshot, const StateAnalysis& analysis);
 
 }  // namespace jamdem

@@ -9,10 +9,32 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <new>
+#include <stdexcept>
 
 #include "jamdem/core/error.hpp"
 
 namespace jamdem {
+
+std::string gzip(const std::string& content) {
+    z_stream z{};
+    // windowBits 15 + 16: a gzip header and trailer around the deflate stream.
+    if (deflateInit2(&z, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) !=
+        Z_OK) {
+        throw std::bad_alloc();
+    }
+    std::string out(deflateBound(&z, static_cast<uLong>(content.size())), '\0');
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(content.data()));
+    z.avail_in = static_cast<uInt>(content.size());
+    z.next_out = reinterpret_cast<Bytef*>(out.data());
+    z.avail_out = static_cast<uInt>(out.size());
+    const int status = deflate(&z, Z_FINISH);
+    out.resize(z.total_out);
+    deflateEnd(&z);
+    // deflateBound leaves room for the whole stream: anything else is a bug.
+    if (status != Z_STREAM_END) throw std::logic_error("gzip: deflate did not finish");
+    return out;
+}
 
 std::string read_maybe_gzipped(const std::string& path) {
     gzFile file = gzopen(path.c_str(), "rb");

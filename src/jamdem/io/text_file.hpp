@@ -8,6 +8,9 @@ namespace jamdem {
 /// file and the system's reason.
 std::string read_maybe_gzipped(const std::string& path);
 
+/// `content` as a gzip stream (zlib, default level), which read_maybe_gzipped() reads back.
+std::string gzip(const std::string& content);
+
 /// Writes `content` to a temporary file beside `path` (path.tmp.<pid>.<n>, a name no other
 /// writer uses), then renames it over `path`, so that a reader, a concurrent writer or a run
 /// killed mid-write never sees a partial file. Throws IoError naming `path` and the system's

@@ -181,9 +181,15 @@ void RunDirectory::save_snapshot(const StaticState& state, const Snapshot& snaps
     const auto every = config_.output.snapshot_every;
     if (every == 0 || state.index % every != 0) return;
     const std::string stem = path(fmt::format("snapshots/state_{:04d}", state.index));
-    write_atomically(stem + ".dump", lammps_dump_text(snapshot, analysis, step));
-    write_atomically(stem + ".vtk", vtk_text(snapshot, analysis));
-    write_atomically(stem + ".data", lammps_data_text(snapshot, step));
+    if (config_.output.snapshot_format == SnapshotFormat::compressed) {
+        write_atomically(stem + ".dump.gz", gzip(lammps_dump_text(snapshot, analysis, step)));
+        write_atomically(stem + ".vtk", vtk_binary(snapshot, analysis));
+        write_atomically(stem + ".data.gz", gzip(lammps_data_text(snapshot, step)));
+    } else {
+        write_atomically(stem + ".dump", lammps_dump_text(snapshot, analysis, step));
+        write_atomically(stem + ".vtk", vtk_text(snapshot, analysis));
+        write_atomically(stem + ".data", lammps_data_text(snapshot, step));
+    }
 }
 
 void RunDirectory::save_checkpoint(Simulation& sim, const ProtocolBlock& protocol,
