@@ -47,6 +47,19 @@ read -r states converged < <(sed -E 's/^finished: ([0-9]+) static states \(([0-9
 out=$("$jamdem" run -q "$configs/energy_minimisation.toml" -o "$work/uncapped" \
       --set system.particles=300 --set protocol.phi_end=0.70 2>&1 >/dev/null)
 grep -q "^warning" <<<"$out" && fail "converged run warned: $out" || echo "ok: converged run, no warning"
+# summary.json says how the run's threads shared its steps (dynamics.exchange).
+threads=$(/usr/bin/python3 -c 'import json, sys; t = json.load(open(sys.argv[1]))["threads"]
+print(t["dynamics"], t["exchange"], t["passes_on_copies"] + t["passes_in_place"])' \
+          "$work/uncapped/summary.json")
+[ "$threads" = "1 auto 0" ] && echo "ok: summary.json threads: $threads" \
+    || fail "summary.json threads: '$threads', expected '1 auto 0' (one thread: no shared passes)"
+"$jamdem" run -q "$configs/quickstart.toml" -o "$work/copies" --set system.particles=300 \
+    --set dynamics.threads=2 --set dynamics.exchange=copies >/dev/null 2>&1
+threads=$(/usr/bin/python3 -c 'import json, sys; t = json.load(open(sys.argv[1]))["threads"]
+print(t["dynamics"], t["exchange"], t["passes_on_copies"] > 0, t["passes_in_place"])' \
+          "$work/copies/summary.json")
+[ "$threads" = "2 copies True 0" ] && echo "ok: summary.json threads: $threads" \
+    || fail "summary.json threads: '$threads', expected '2 copies True 0'"
 
 # Kill and resume: the same small run, once straight through, once killed after a checkpoint.
 kill_and_resume() {  # kill_and_resume [--early] NAME ARGS...: --early kills at the first
