@@ -163,6 +163,37 @@ void peer_profile(benchmark::State& state, char name, double size_ratio) {
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(sim.particles().size()));
 }
 
+// FIRE steps as the quasistatic protocol takes them, one thread: the peer packing (tiled k³)
+// pressed to φ = 0.80 by one jump and kFireSetup FIRE steps (jammed, not converged); then each
+// iteration is a jump of ∓0.002 in φ (alternately, so the state stays near) and kFireSteps FIRE
+// steps from rest (force_ratio 0: none converges). Items: FIRE particle-steps. `hash`
+// fingerprints the positions after the first iteration. Under callgrind
+// (--toggle-collect='jamdem::FireMinimizer::minimize*'), `fire_steps` counts every FIRE step
+// collected, set-up included.
+constexpr std::uint64_t kFireSetup = 2000;
+constexpr std::uint64_t kFireSteps = 200;
+void fire_steps(benchmark::State& state, char name, double size_ratio) {
+    Simulation sim = peer_case(name, size_ratio, 1, static_cast<int>(state.range(0)));
+    sim.deform(std::cbrt(sim.packing_fraction() / 0.80));
+    MinimizeSettings settings;
+    settings.force_ratio = 0.0;
+    settings.max_steps = kFireSetup;
+    std::uint64_t steps = sim.minimize(settings).steps;
+    settings.max_steps = kFireSteps;
+    int jumps = 0;
+    auto jump = [&] {
+        const double phi = sim.packing_fraction();
+        sim.deform(std::cbrt(phi / (phi + (jumps++ % 2 == 0 ? -0.002 : 0.002))));
+        return sim.minimize(settings).steps;
+    };
+    steps += jump();
+    state.counters["hash"] = position_hash(sim.particles(), sim.box());
+    std::uint64_t timed = 0;
+    for (auto _ : state) timed += jump();
+    state.SetItemsProcessed(static_cast<std::int64_t>(timed * sim.particles().size()));
+    state.counters["fire_steps"] = static_cast<double>(steps + timed);
+}
+
 // Arguments: tiles per axis. The speedup of two threads over one, measured so that it holds on
 // a host whose speed drifts by tens of percent within minutes (a shared VM): a one-thread and a
 // two-thread copy of the packing take turns, kBlock steps each per iteration, and the counter is
@@ -364,6 +395,7 @@ BENCHMARK_CAPTURE(peer_benchmark, a_deform, 'a', 0.15, -10.0)->MinTime(3.0)->Uni
 
 using jamdem::peer_scaling;
 using jamdem::peer_profile;
+using jamdem::fire_steps;
 using jamdem::delta_scaling;
 using jamdem::thread_speedup;
 using jamdem::exchange_cost;
@@ -380,6 +412,11 @@ BENCHMARK_CAPTURE(peer_profile, c, 'c', 1.0)->Arg(1)->Arg(3)->Arg(6)->ArgName("t
     ->Iterations(jamdem::kProfileSteps)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(peer_profile, a, 'a', 0.15)->Arg(1)->Arg(3)->Arg(6)->ArgName("tiles")
     ->Iterations(jamdem::kProfileSteps)->Unit(benchmark::kMillisecond);
+// FIRE steps (energy minimisation) on the peer packings pressed to φ = 0.80.
+BENCHMARK_CAPTURE(fire_steps, a, 'a', 0.15)->Arg(1)->Arg(3)->ArgName("tiles")
+    ->MinTime(3.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(fire_steps, c, 'c', 1.0)->Arg(1)->Arg(3)->ArgName("tiles")
+    ->MinTime(3.0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(thread_speedup, c, 'c', 1.0)->Arg(1)->Arg(2)->ArgName("tiles")
     ->MinTime(4.0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(thread_speedup, a, 'a', 0.15)->Arg(1)->Arg(2)->ArgName("tiles")

@@ -21,6 +21,13 @@ public:
         : n_(n_species), coefficients_(static_cast<std::size_t>(n_species * n_species), all) {}
 
     int species_count() const { return n_; }
+    /// Whether any pair has a dashpot: without one, forces do not depend on velocities.
+    bool damped() const {
+        for (const PairCoefficients& c : coefficients_) {
+            if (c.damping != 0.0) return true;
+        }
+        return false;
+    }
     const PairCoefficients& operator()(Species a, Species b) const {
         JAMDEM_ASSERT(a < n_ && b < n_);
         return coefficients_[static_cast<std::size_t>(a * n_ + b)];

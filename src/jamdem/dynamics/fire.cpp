@@ -17,6 +17,19 @@ constexpr std::uint64_t kDelay = 20;   // N_delay: steps before dt may grow
 constexpr double kMaxStepFactor = 10.0;   // dt_max / dt_0
 constexpr double kMinStepFactor = 0.02;   // dt_min / dt_0
 
+// The step's FIRE parameters: time step, mixing, steps since the power was last negative.
+struct FireState {
+    double dt;
+    double alpha;
+    std::uint64_t positive;
+};
+
+// A particle's velocity after the kick v += F dt / m_FIRE.
+inline Vec3 kicked(Vec3 v, const Vec3& force, double dt, double inverse_inertia) {
+    v += force * (dt * inverse_inertia);
+    return v;
+}
+
 }  // namespace
 
 MinimizeResult FireMinimizer::minimize(ParticleTeam& team, const ContactModel& elastic,
@@ -52,7 +65,7 @@ MinimizeResult FireMinimizer::minimize(ParticleTeam& team, const ContactModel& e
 
     // Sums over particles are taken per slab, then over the slabs in order, so that they do
     // not depend on the thread count (each thread fills the entries of its own slabs).
-    std::vector<double> power_by_slab, v2_by_slab, f2_by_slab;
+    std::vector<double> power_by_slab, f2_by_slab, downhill_v2_by_slab, uphill_v2_by_slab;
     MinimizeResult result;
     for (;;) {
         if (result.steps % settings.check_every == 0 || result.steps >= settings.max_steps) {
@@ -74,13 +87,24 @@ MinimizeResult FireMinimizer::minimize(ParticleTeam& team, const ContactModel& e
         }
         const auto slabs = static_cast<std::size_t>(schedule.slab_count());
         power_by_slab.resize(slabs);
-        v2_by_slab.resize(slabs);
         f2_by_slab.resize(slabs);
+        downhill_v2_by_slab.resize(slabs);
+        uphill_v2_by_slab.resize(slabs);
         const double budget = team.neighbors().inner_budget(team.box());
-        // The FIRE state after this step: every thread computes the same values from the
-        // same sums; thread 0 stores them.
-        double next_dt = dt, next_alpha = alpha;
-        std::uint64_t next_positive = positive;
+        // The FIRE state after this step for either sign of the power F·v, known before it is:
+        // the first sweep sums |v|² after the kick for both, so that one more sweep does the
+        // kick, the steering and the drift together.
+        FireState if_downhill{dt, alpha, positive + 1};
+        if (if_downhill.positive > kDelay) {
+            if_downhill.dt = std::min(dt * kIncrease, dt_max);
+            if_downhill.alpha *= kAlphaShrink;
+        }
+        FireState if_uphill{dt, alpha, 0};
+        if (result.steps >= kDelay) {
+            if_uphill.dt = std::max(dt * kDecrease, dt_min);
+            if_uphill.alpha = kAlphaStart;
+        }
+        bool uphill = false;
         const std::size_t rebuilds = team.neighbors().rebuild_count();
         team.pass_in_place(elastic, [&](const auto& law, ParticleTeam::Lane& lane) {
             const ForceSchedule::Share mine = lane.share;
@@ -101,69 +125,53 @@ MinimizeResult FireMinimizer::minimize(ParticleTeam& team, const ContactModel& e
                 return sum;
             };
             own_slabs([&](std::size_t s, Index first, Index end) {
-                double p = 0.0;
-                for (Index i = first; i < end; ++i) p += dot(force[i], velocity[i]);
-                power_by_slab[s] = p;
-            });
-            team.barrier();
-            double step_dt = dt, step_alpha = alpha;
-            std::uint64_t step_positive = positive;
-            const bool uphill = !(total(power_by_slab) > 0.0);
-            if (!uphill) {
-                if (++step_positive > kDelay) {
-                    step_dt = std::min(step_dt * kIncrease, dt_max);
-                    step_alpha *= kAlphaShrink;
-                }
-            } else {
-                step_positive = 0;
-                if (result.steps >= kDelay) {
-                    step_dt = std::max(step_dt * kDecrease, dt_min);
-                    step_alpha = kAlphaStart;
-                }
-            }
-            own_slabs([&](std::size_t s, Index first, Index end) {
-                double v2 = 0.0, f2 = 0.0;
+                double p = 0.0, f2 = 0.0, down2 = 0.0, up2 = 0.0;
                 for (Index i = first; i < end; ++i) {
-                    if (uphill) {  // step back half a step and stop
-                        position[i] -= velocity[i] * (0.5 * step_dt);
-                        velocity[i] = {};
-                    }
-                    velocity[i] += force[i] * (step_dt * inverse_inertia[i]);
-                    v2 += norm2(velocity[i]);
+                    p += dot(force[i], velocity[i]);
                     f2 += norm2(force[i]);
+                    const double m = inverse_inertia[i];
+                    down2 += norm2(kicked(velocity[i], force[i], if_downhill.dt, m));
+                    up2 += norm2(kicked({}, force[i], if_uphill.dt, m));
                 }
-                v2_by_slab[s] = v2;
+                power_by_slab[s] = p;
                 f2_by_slab[s] = f2;
+                downhill_v2_by_slab[s] = down2;
+                uphill_v2_by_slab[s] = up2;
             });
             team.barrier();
-            // Steer the velocity towards the force: v ← (1 − α) v + α |v| F̂.
-            const double v2 = total(v2_by_slab), f2 = total(f2_by_slab);
-            const double steer = f2 > 0.0 ? step_alpha * std::sqrt(v2 / f2) : 0.0;
+            // Every thread takes the same decision from the same sums.
+            const bool up = !(total(power_by_slab) > 0.0);
+            const FireState& next = up ? if_uphill : if_downhill;
+            const double v2 = total(up ? uphill_v2_by_slab : downhill_v2_by_slab);
+            const double f2 = total(f2_by_slab);
+            // Steer the velocity towards the force: v ← (1 − α) v + α |v| F̂; uphill, first
+            // step back half a step and stop.
+            const double steer = f2 > 0.0 ? next.alpha * std::sqrt(v2 / f2) : 0.0;
             LargestDisplacements moved;
             own_slabs([&](std::size_t, Index first, Index end) {
                 for (Index i = first; i < end; ++i) {
-                    velocity[i] = velocity[i] * (1.0 - step_alpha) + force[i] * steer;
-                    position[i] += velocity[i] * step_dt;
+                    if (up) position[i] -= velocity[i] * (0.5 * next.dt);
+                    const Vec3 v = kicked(up ? Vec3{} : velocity[i], force[i], next.dt,
+                                          inverse_inertia[i]);
+                    velocity[i] = v * (1.0 - next.alpha) + force[i] * steer;
+                    position[i] += velocity[i] * next.dt;
                     force[i] = {};
                     const double u2 =
                         team.neighbors().inner_displacement2(i, position[i], team.box());
                     if (u2 > moved.second * moved.second) moved.add(std::sqrt(u2));
                 }
             });
+            if (lane.thread == 0) uphill = up;
             if (!team.check_list(lane, moved, budget)) return;
             const PairKernel kernel(law, elastic.table, team.box(), 0.0, 0.0,
                                     team.neighbors().pairs(), particles, particles.force.data());
             force_pass(kernel, schedule, lane.share);
-            if (lane.thread == 0) {
-                next_dt = step_dt;
-                next_alpha = step_alpha;
-                next_positive = step_positive;
-            }
         });
         if (team.neighbors().rebuild_count() != rebuilds) set_inertia();  // a rebuild re-sorts
-        dt = next_dt;
-        alpha = next_alpha;
-        positive = next_positive;
+        const FireState& next = uphill ? if_uphill : if_downhill;
+        dt = next.dt;
+        alpha = next.alpha;
+        positive = next.positive;
         ++result.steps;
     }
     for (auto& v : particles.velocity) v = {};

@@ -30,26 +30,31 @@ struct ForceTotals {
 /// The normal contact of spheres i and j at separation d = x_i − x_j (the listed image), with
 /// r² = |d|² < (R_i + R_j)²: the law's force at the overlap and its rate. The one place the
 /// pair's arithmetic is written: the pair loops below and analysis (contact_forces) call it.
+/// kMoving = false, for a model without dashpots: the law's dashpot term is 0 · rate, which adds
+/// nothing to a non-zero spring force, so the rate is taken as 0 and no velocity is needed.
 struct NormalContact {
     double r = 0.0;
     double inverse_r = 0.0;
     double overlap = 0.0;
     double force = 0.0;  // along d: positive = repulsive [N]
 };
-template <class Law>
+template <bool kMoving = true, class Law>
 inline NormalContact normal_contact(const Law& law, const PairCoefficients& c, const Vec3& d,
                                     double r2, double sum_radii, const Vec3& relative_velocity,
                                     double strain_rate) {
     const double r = std::sqrt(r2);
     const double inverse_r = 1.0 / r;
     const double overlap = sum_radii - r;
-    const double rate = -dot(d, relative_velocity) * inverse_r - strain_rate * r;
+    const double rate =
+        kMoving ? -dot(d, relative_velocity) * inverse_r - strain_rate * r : 0.0;
     return {r, inverse_r, overlap, law.force(c, overlap, rate)};
 }
 
 /// The one pair kernel. PairMode::forces adds the contact forces of particle i's listed pairs
 /// to F_i and F_j, and −γ_b v_i to F_i, for the integrator; PairMode::measure writes nothing
-/// and sums the totals, so that observing a state never changes its trajectory.
+/// and sums the totals, so that observing a state never changes its trajectory. Without
+/// dashpots and drag (energy minimisation) the loops read no velocities: the same forces, and
+/// a velocity array less to stream per step.
 enum class PairMode { forces, measure };
 
 template <class Law>
@@ -69,7 +74,8 @@ public:
           position_(position), velocity_(velocity), radius_(p.radius.data()),
           species_(p.species.data()), offsets_(list.offsets.data()),
           neighbors_(list.neighbors.data()), image_(list.image.data()),
-          shift_(image_shifts(box)), force_(forces) {}
+          shift_(image_shifts(box)), force_(forces),
+          moving_(drag != 0.0 || table.damped()) {}
 
     /// The pairs of particles [first, end); the totals in PairMode::measure (empty otherwise).
     /// Forces go to i and, if in `writes`, to j (a thread's border slabs write only its own).
@@ -77,6 +83,21 @@ public:
     /// otherwise reload them after every force store.
     template <PairMode kMode>
     ForceTotals particles(Index first, Index end, ParticleRange writes) const {
+        return moving_ ? rows<kMode, true>(first, end, writes)
+                       : rows<kMode, false>(first, end, writes);
+    }
+
+    /// Listed pairs (i, k) applied to j = neighbors[k] only, −F: a thread's share of the pairs
+    /// whose i another thread owns (dynamics/force_schedule.hpp). Each term is the one
+    /// particles() gives the pair, so both ends of a pair across a thread border get the same
+    /// bits.
+    void pairs_into_partners(std::span<const ListedPair> pairs) const {
+        moving_ ? partners<true>(pairs) : partners<false>(pairs);
+    }
+
+private:
+    template <PairMode kMode, bool kMoving>
+    ForceTotals rows(Index first, Index end, ParticleRange writes) const {
         constexpr bool kMeasure = kMode == PairMode::measure;
         const Law law = law_;
         const double strain_rate = strain_rate_;
@@ -93,7 +114,7 @@ public:
         ForceTotals totals;
         for (Index i = first; i < end; ++i) {
             const Vec3 ri = position[i];
-            const Vec3 vi = velocity[i];
+            const Vec3 vi = kMoving ? velocity[i] : Vec3{};
             const double radius_i = radius[i];
             const Species si = species[i];
             Vec3 fi{};
@@ -104,8 +125,8 @@ public:
                 const double r2 = norm2(d);
                 if (r2 >= sum_radii * sum_radii) continue;
                 const PairCoefficients& c = table_(si, species[j]);
-                const NormalContact n =
-                    normal_contact(law, c, d, r2, sum_radii, vi - velocity[j], strain_rate);
+                const NormalContact n = normal_contact<kMoving>(
+                    law, c, d, r2, sum_radii, kMoving ? vi - velocity[j] : Vec3{}, strain_rate);
                 if constexpr (kMeasure) {
                     totals.potential_energy += law.energy(c, n.overlap);
                     totals.virial += n.force * n.r;
@@ -119,16 +140,16 @@ public:
                     if (writes.contains(j)) force[j] -= fij;
                 }
             }
-            if constexpr (!kMeasure) force[i] += fi - drag * vi;
+            if constexpr (!kMeasure) {
+                if constexpr (kMoving) fi -= drag * vi;
+                force[i] += fi;
+            }
         }
         return totals;
     }
 
-    /// Listed pairs (i, k) applied to j = neighbors[k] only, −F: a thread's share of the pairs
-    /// whose i another thread owns (dynamics/force_schedule.hpp). Each term is the one
-    /// particles() gives the pair, so both ends of a pair across a thread border get the same
-    /// bits.
-    void pairs_into_partners(std::span<const ListedPair> pairs) const {
+    template <bool kMoving>
+    void partners(std::span<const ListedPair> pairs) const {
         const Law law = law_;
         const double strain_rate = strain_rate_;
         const Vec3* const position = position_;
@@ -146,14 +167,13 @@ public:
             const double sum_radii = radius[i] + radius[j];
             const double r2 = norm2(d);
             if (r2 >= sum_radii * sum_radii) continue;
-            const NormalContact n = normal_contact(law, table_(species[i], species[j]), d, r2,
-                                                   sum_radii, velocity[i] - velocity[j],
-                                                   strain_rate);
+            const NormalContact n = normal_contact<kMoving>(
+                law, table_(species[i], species[j]), d, r2, sum_radii,
+                kMoving ? velocity[i] - velocity[j] : Vec3{}, strain_rate);
             force[j] -= d * (n.force * n.inverse_r);
         }
     }
 
-private:
     const Law& law_;
     const ContactTable& table_;
     double strain_rate_;
@@ -167,6 +187,7 @@ private:
     const std::uint8_t* image_;
     std::array<Vec3, 27> shift_;
     Vec3* force_;
+    bool moving_;  // forces depend on velocities (dashpots or drag)
 };
 
 /// Forces for the integrator on all particles, in index order on the calling thread:
