@@ -29,6 +29,7 @@ jamdem_gtest(jamdem_unit_tests
   unit/lammps_data_test.cpp
   unit/lammps_dump_test.cpp
   unit/regime_test.cpp
+  unit/text_file_test.cpp
   unit/thread_team_test.cpp
 )
 gtest_discover_tests(jamdem_unit_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${timing_tests}"

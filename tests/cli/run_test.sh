@@ -47,6 +47,12 @@ read -r states converged < <(sed -E 's/^finished: ([0-9]+) static states \(([0-9
 out=$("$jamdem" run -q "$configs/energy_minimisation.toml" -o "$work/uncapped" \
       --set system.particles=300 --set protocol.phi_end=0.70 2>&1 >/dev/null)
 grep -q "^warning" <<<"$out" && fail "converged run warned: $out" || echo "ok: converged run, no warning"
+# summary.json gives the size of the last checkpoint, the one left in the directory.
+bytes=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["checkpoint"]["bytes"])' \
+        "$work/uncapped/summary.json")
+[ "$bytes" -gt 0 ] && [ "$bytes" -eq "$(stat -c %s "$work/uncapped/checkpoint.bin")" ] \
+    && echo "ok: summary.json checkpoint bytes: $bytes" \
+    || fail "summary.json checkpoint bytes $bytes, checkpoint.bin $(stat -c %s "$work/uncapped/checkpoint.bin")"
 # summary.json says how the run's threads shared its steps (dynamics.exchange).
 threads=$(/usr/bin/python3 -c 'import json, sys; t = json.load(open(sys.argv[1]))["threads"]
 print(t["dynamics"], t["exchange"], t["passes_on_copies"] + t["passes_in_place"])' \

@@ -9,30 +9,33 @@
 #include <vector>
 
 #include "jamdem/core/error.hpp"
+#include "jamdem/io/text_file.hpp"
 
 namespace jamdem {
 
+/// Writes the fields straight into a file as they come, so that nothing is held in memory.
 class BinaryWriter {
 public:
+    explicit BinaryWriter(AtomicFile& out) : out_(out) {}
+
     template <class T>
     void field(const T& value) {
         static_assert(std::is_trivially_copyable_v<T>);
-        bytes_.append(reinterpret_cast<const char*>(&value), sizeof(T));
+        out_.write({reinterpret_cast<const char*>(&value), sizeof(T)});
     }
     template <class T>
     void field(const std::vector<T>& values) {
         static_assert(std::is_trivially_copyable_v<T>);
         field<std::uint64_t>(values.size());
-        bytes_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+        out_.write({reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T)});
     }
     void field(const std::string& text) {
         field<std::uint64_t>(text.size());
-        bytes_.append(text);
+        out_.write(text);
     }
-    const std::string& bytes() const { return bytes_; }
 
 private:
-    std::string bytes_;
+    AtomicFile& out_;
 };
 
 class BinaryReader {

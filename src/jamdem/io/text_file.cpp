@@ -67,30 +67,77 @@ std::atomic<unsigned long> temporary_counter{0};
 
 }  // namespace
 
-void write_atomically(const std::string& path, const std::string& content) {
-    const std::string temporary =
-        fmt::format("{}.tmp.{}.{}", path, static_cast<long>(getpid()), temporary_counter++);
-    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (fd < 0) write_failed(path, errno);
-    const char* data = content.data();
-    std::size_t left = content.size();
-    int error = 0;
-    while (left > 0 && error == 0) {
-        const ssize_t wrote = ::write(fd, data, left);
+// Large enough that a write() call costs little against the bytes it moves.
+constexpr std::size_t kBufferBytes = std::size_t{1} << 20;
+
+AtomicFile::AtomicFile(std::string path)
+    : path_(std::move(path)),
+      temporary_(fmt::format("{}.tmp.{}.{}", path_, static_cast<long>(getpid()),
+                             temporary_counter++)) {
+    fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd_ < 0) write_failed(path_, errno);
+    buffer_.reserve(kBufferBytes);
+}
+
+AtomicFile::~AtomicFile() {
+    if (fd_ >= 0) {  // not committed: an exception is on its way
+        ::close(fd_);
+        ::unlink(temporary_.c_str());
+    }
+}
+
+void AtomicFile::write(std::string_view bytes) {
+    if (buffer_.size() + bytes.size() > kBufferBytes) flush();
+    if (bytes.size() >= kBufferBytes) {
+        write_through(bytes);
+    } else {
+        buffer_.insert(buffer_.end(), bytes.begin(), bytes.end());
+    }
+}
+
+void AtomicFile::flush() {
+    write_through({buffer_.data(), buffer_.size()});
+    buffer_.clear();
+}
+
+void AtomicFile::write_through(std::string_view bytes) {
+    const char* data = bytes.data();
+    std::size_t left = bytes.size();
+    while (left > 0) {
+        const ssize_t wrote = ::write(fd_, data, left);
         if (wrote < 0) {
-            if (errno != EINTR) error = errno;
+            if (errno != EINTR) fail(errno);
             continue;
         }
         data += wrote;
         left -= static_cast<std::size_t>(wrote);
     }
+    written_ += bytes.size();
+}
+
+void AtomicFile::commit() {
+    flush();
     // Network file systems may report a full disk only when the file is closed.
-    if (::close(fd) != 0 && error == 0) error = errno;
-    if (error == 0 && std::rename(temporary.c_str(), path.c_str()) != 0) error = errno;
-    if (error != 0) {
-        ::unlink(temporary.c_str());
-        write_failed(path, error);
+    const int closed = ::close(fd_);
+    fd_ = -1;
+    if (closed != 0 || std::rename(temporary_.c_str(), path_.c_str()) != 0) {
+        const int error = errno;
+        ::unlink(temporary_.c_str());
+        write_failed(path_, error);
     }
+}
+
+void AtomicFile::fail(int error) {
+    ::close(fd_);
+    fd_ = -1;
+    ::unlink(temporary_.c_str());
+    write_failed(path_, error);
+}
+
+void write_atomically(const std::string& path, std::string_view content) {
+    AtomicFile file(path);
+    file.write(content);
+    file.commit();
 }
 
 }  // namespace jamdem

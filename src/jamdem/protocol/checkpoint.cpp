@@ -55,17 +55,21 @@ void check_block(const ProtocolBlock& block, std::string_view name, std::uint64_
     }
 }
 
-std::string encode_checkpoint(const std::string& config, const ProtocolBlock& protocol,
-                              const SimulationState& simulation, const std::string& timeseries,
-                              const std::vector<StaticState>& states) {
-    BinaryWriter w;
+std::uint64_t write_checkpoint(const std::string& path, const std::string& config,
+                               const ProtocolBlock& protocol, const SimulationState& simulation,
+                               const std::string& timeseries,
+                               const std::vector<StaticState>& states) {
+    AtomicFile file(path);
+    BinaryWriter w(file);
     w.field(magic_of(kFormat));
     w.field(config);
     w.field(protocol.name);
     w.field(protocol.version);
     w.field(protocol.bytes);
     body_fields(w, simulation, timeseries, states);
-    return w.bytes();
+    const std::uint64_t bytes = file.size();
+    file.commit();
+    return bytes;
 }
 
 Checkpoint decode_checkpoint(std::string bytes, const std::string& origin) {

@@ -62,10 +62,12 @@ T read_raw_block(const ProtocolBlock& block, std::string_view name, std::uint64_
     return value;
 }
 
-/// The bytes of a format-3 checkpoint.
-std::string encode_checkpoint(const std::string& config, const ProtocolBlock& protocol,
-                              const SimulationState& simulation, const std::string& timeseries,
-                              const std::vector<StaticState>& states);
+/// Writes a format-3 checkpoint to `path` atomically, streamed field by field (io/text_file.hpp,
+/// AtomicFile); returns its size [bytes].
+std::uint64_t write_checkpoint(const std::string& path, const std::string& config,
+                               const ProtocolBlock& protocol, const SimulationState& simulation,
+                               const std::string& timeseries,
+                               const std::vector<StaticState>& states);
 
 /// Reads format 3 or 2. Throws InputError naming `origin`: not a checkpoint, written by a
 /// jamdem of another format (older or newer, with what to do), truncated or corrupt (every

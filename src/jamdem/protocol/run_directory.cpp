@@ -1,5 +1,7 @@
 #include "jamdem/protocol/run_directory.hpp"
 
+#include <chrono>
+
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
@@ -200,9 +202,11 @@ void RunDirectory::save_checkpoint(Simulation& sim, const ProtocolBlock& protoco
     for (const auto& s : states) states_csv += static_state_csv_row(s);
     write_atomically(path("timeseries.csv"), timeseries);
     write_atomically(path("states.csv"), states_csv);
-    write_atomically(path("checkpoint.bin"),
-                     encode_checkpoint(to_toml(comparable(config_)), protocol, sim.state(),
-                                       timeseries, states));
+    const auto start = std::chrono::steady_clock::now();
+    checkpoint_bytes_ = write_checkpoint(path("checkpoint.bin"), to_toml(comparable(config_)),
+                                         protocol, sim.state(), timeseries, states);
+    checkpoint_seconds_ =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void RunDirectory::save_summary(const RunSummary& summary, const std::vector<StaticState>& states) {
@@ -247,6 +251,7 @@ void RunDirectory::save_summary(const RunSummary& summary, const std::vector<Sta
     j["static_states"] = {{"count", states.size()}, {"converged", converged}};
     j["jamming"] = to_json(analyze_static_states(states, resolved_.large, resolved_.small));
     j["wall_seconds"] = summary.wall_seconds;
+    j["checkpoint"] = {{"bytes", checkpoint_bytes_}, {"write_seconds", checkpoint_seconds_}};
     write_atomically(path("summary.json"), j.dump(2) + "\n");
 }
 

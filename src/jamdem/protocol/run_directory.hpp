@@ -38,6 +38,9 @@ private:
     const ResolvedRun& resolved_;
     std::filesystem::path dir_;
     std::optional<FileLock> lock_;  // on dir_/jamdem.lock, from open() to the end
+    // The last checkpoint this process wrote, for summary.json.
+    std::uint64_t checkpoint_bytes_ = 0;
+    double checkpoint_seconds_ = 0.0;
 };
 
 }  // namespace jamdem
