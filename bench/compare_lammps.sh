@@ -5,9 +5,16 @@
 # of the host hit both alike; the ratio reported is the median over repetitions. Same packings
 # (the peer's data files), same dt, same skin (0.5 d_S), one core each.
 # Usage: bench/compare_lammps.sh [reps=3] [out.csv=bench/results/<host>.csv]
+#        bench/compare_lammps.sh large [reps=5] [out.csv=bench/results/<host>_large.csv]
+# The large mode runs cases (a) and (c) tiled 3 × 3 × 3 (N = 162 000: LAMMPS's `replicate`,
+# jamdem_bench's peer_scaling) and adds each engine's memory: LAMMPS's own report ("Per MPI
+# rank memory allocation") and both processes' peak resident set.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 peer=$here/bench/peers/lammps
+if [ "${1:-}" = large ]; then
+    exec bash "$here/bench/compare_lammps_large.sh" "${@:2}"
+fi
 reps=${1:-3}
 out=${2:-$here/bench/results/$(hostname -s | tr -c 'a-zA-Z0-9\n' '_').csv}
 work=$(mktemp -d)
