@@ -111,6 +111,8 @@ EXEMPT = {
     "build/bench/bench/jamdem_bench --benchmark_filter=delta_scaling": "benchmark",
     "build/bench/bench/jamdem_bench --benchmark_filter=exchange_paths": "benchmark",
     "bash bench/compare_lammps.sh 3": "benchmark against LAMMPS: minutes, needs the peer scripts",
+    "bash bench/compare_lammps.sh large 5": "benchmark against LAMMPS at N = 162 000: minutes",
+    "build/bench/bench/jamdem_bench --benchmark_filter=fire_steps": "benchmark",
 }
 
 PLACEHOLDER = re.compile(r"\[|\.\.\.|…|\b(FILE|DIR|OUT|SWEEP_DIR|N|K|FILE\.toml|DELTA,XS)\b")
