@@ -1,14 +1,22 @@
 #!/usr/bin/env bash
 # The committed results are complete for the sweep files that made them: every finished point
-# of results/paper (and its onset sweep) is read back by `jamdem sweep` of its config file
+# of results/paper (and its onset sweep) and of results/finite_size/nl<N_L> (the finite-size
+# sweep with system.large_particles = N_L) is read back by `jamdem sweep` of its config file
 # without computing anything, whatever changed in the code since (the config's printer, keys
 # added with their defaults). Usage: committed_results_test.sh JAMDEM REPO_ROOT
 source "$(dirname "$0")/common.sh" "$1"
 repo=$2
 checked=0
-for pair in "results/paper configs/paper_sweep.toml" "results/paper/onset configs/paper_onset_sweep.toml"; do
-    set -- $pair
+sweeps=("results/paper configs/paper_sweep.toml" "results/paper/onset configs/paper_onset_sweep.toml")
+for dir in "$repo"/results/finite_size/nl*/; do
+    [ -d "$dir" ] || continue
+    large=$(basename "$dir" | sed 's/^nl//')
+    sweeps+=("results/finite_size/nl$large configs/finite_size_sweep.toml --set system.large_particles=$large")
+done
+for entry in "${sweeps[@]}"; do
+    set -- $entry
     tree=$repo/$1 config=$repo/$2
+    extra=("${@:3}")
     [ -d "$tree/points" ] || continue
     copy="$work/$(echo "$1" | tr / _)"
     mkdir -p "$copy"
@@ -20,7 +28,7 @@ for pair in "results/paper configs/paper_sweep.toml" "results/paper/onset config
 j = json.load(open(sys.argv[1]))
 print(j["system"]["size_ratio"], j["system"]["x_small_requested"], j["seed"])' "$summary")
         read -r delta x seed <<<"$point"
-        out=$("$jamdem" sweep -q "$config" -o "$copy" --set "sweep.size_ratios=[$delta]" \
+        out=$("$jamdem" sweep -q "$config" -o "$copy" "${extra[@]}" --set "sweep.size_ratios=[$delta]" \
               --set "sweep.x_small=[$x]" --set "sweep.seeds=[$seed]" 2>&1) \
             || fail "$1: point δ = $delta, X_S = $x, seed $seed: sweep failed: $out"
         checked=$((checked + 1))
