@@ -44,8 +44,9 @@ for r in $(seq 1 "$reps"); do
     done
 done
 
-/usr/bin/python3 - "$work" "$reps" "$out" <<'PY'
-import csv, glob, json, os, statistics, sys
+PYTHONPATH=$here/bench /usr/bin/python3 - "$work" "$reps" "$out" <<'PY'
+import csv, json, statistics, sys
+from bench_csv import cpu_model, write_rows
 work, reps, out = sys.argv[1], int(sys.argv[2]), sys.argv[3]
 cases = ["a", "b", "c", "a_deform"]
 lammps, jamdem, ratios, hashes = {}, {}, {}, {}  # case -> one value per repetition
@@ -60,7 +61,7 @@ for r in range(1, reps + 1):
         jamdem.setdefault(case, []).append(j)
         ratios.setdefault(case, []).append(j / l)
         hashes.setdefault(case, set()).add(b["hash"])
-cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
+cpu = cpu_model()
 rows = []
 for case in cases:
     j, l = statistics.median(jamdem[case]), statistics.median(lammps[case])
@@ -72,12 +73,7 @@ for case in cases:
                  "lammps_min": f"{min(lammps[case]):.4g}", "lammps_max": f"{max(lammps[case]):.4g}",
                  "reps": reps, "deterministic": "yes" if len(hashes[case]) == 1 else "NO",
                  "cpu": cpu})
-os.makedirs(os.path.dirname(out), exist_ok=True)
-with open(out + ".tmp", "w", newline="") as f:
-    w = csv.DictWriter(f, fieldnames=list(rows[0]))
-    w.writeheader()
-    w.writerows(rows)
-os.replace(out + ".tmp", out)
+write_rows(out, rows)
 print(f"{'case':<10} {'jamdem':>12} {'LAMMPS':>12} {'ratio':>6} {'range':>11}")
 for r in rows:
     print(f"{r['case']:<10} {r['jamdem_particle_steps_per_s']:>12} {r['lammps_particle_steps_per_s']:>12} "

@@ -43,8 +43,9 @@ for r in $(seq 1 "$reps"); do
     done
 done
 
-/usr/bin/python3 - "$work" "$reps" "$out" <<'PY'
-import csv, glob, json, os, re, statistics, sys
+PYTHONPATH=$here/bench /usr/bin/python3 - "$work" "$reps" "$out" <<'PY'
+import glob, json, re, statistics, sys
+from bench_csv import cpu_model, write_rows
 work, reps, out = sys.argv[1], int(sys.argv[2]), sys.argv[3]
 rows = []
 for case in ["a", "c"]:
@@ -79,14 +80,8 @@ for case in ["a", "c"]:
                  "lammps_peak_rss_bytes_per_particle": f"{med(lammps_rss):.0f}",
                  "lammps_reported_bytes_per_particle": f"{med(lammps_report):.0f}",
                  "reps": reps, "deterministic": "yes" if len(hashes) == 1 else "NO",
-                 "cpu": next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo")
-                              if l.startswith("model name")), "?")})
-os.makedirs(os.path.dirname(out), exist_ok=True)
-with open(out + ".tmp", "w", newline="") as f:
-    w = csv.DictWriter(f, fieldnames=list(rows[0]))
-    w.writeheader()
-    w.writerows(rows)
-os.replace(out + ".tmp", out)
+                 "cpu": cpu_model()})
+write_rows(out, rows)
 for r in rows:
     print(f"{r['case']}: N {r['particles']}  jamdem {r['jamdem_particle_steps_per_s']}  LAMMPS "
           f"{r['lammps_particle_steps_per_s']}  ratio {r['ratio']} ({r['ratio_min']}-{r['ratio_max']})  "
