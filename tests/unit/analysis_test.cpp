@@ -423,6 +423,29 @@ TEST(Jamming, TailOfTheFirstRiseSpreadOverIntervalsIsNoSecondTransition) {
     EXPECT_TRUE(analyze_branch(states, loose).second_transition);
 }
 
+TEST(Jamming, OneStateOffTheBranchIsASpikeNotAStep) {
+    // δ = 0.15, X_S = 0.16 at Δφ = 0.0005 (results/refinement/): n_S creeps up from 0.11, and one
+    // state has found another minimum with 0.35 while its neighbours stay near 0.12; the same
+    // rise kept by the states above it is a step.
+    std::vector<double> n_small = {0.04, 0.05, 0.05, 0.06, 0.09, 0.10, 0.11, 0.12, 0.13,
+                                   0.35, 0.11, 0.12, 0.12, 0.13, 0.14, 0.15, 0.16};
+    auto with = [](const std::vector<double>& n) {
+        std::vector<BranchState> states = {{0.8295, 0.0, 0.0, 0.0, 0.0}};
+        for (std::size_t k = 0; k < n.size(); ++k) {
+            const double phi = 0.830 + 0.0005 * static_cast<double>(k);
+            states.push_back({phi, 1.0, n[k], 6.0, phi - 0.8297});
+        }
+        return states;
+    };
+    const BranchAnalysis spike = analyze_branch(with(n_small));
+    EXPECT_TRUE(spike.second_candidate);
+    EXPECT_FALSE(spike.second_transition) << "φ_J^c = " << spike.phi_jc;
+    for (std::size_t k = 10; k < n_small.size(); ++k) n_small[k] += 0.25;
+    const BranchAnalysis step = analyze_branch(with(n_small));
+    EXPECT_TRUE(step.second_transition);
+    EXPECT_NEAR(step.phi_jc, 0.83425, 1e-9);
+}
+
 // The criterion on synthetic branches with the noise of real ones: n_S sampled binomially
 // from N_S small spheres at the reference points' N_S, on a grid of Δφ = 0.002 above φ_J =
 // 0.70, with a slow background rise and, at φ_c = 0.801, either a step of height A or a

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "jamdem/core/error.hpp"
 
@@ -80,12 +81,29 @@ BranchAnalysis analyze_branch(const std::vector<BranchState>& states,
     if (intervals < skip + window || intervals < skip + 2) return out;
     out.second_candidate = true;
     auto n_small_at = [&](std::size_t k) { return states[first_jammed + k].n_small; };
-    std::size_t steepest = skip;
-    for (std::size_t k = skip; k + 1 < intervals; ++k) {
-        if (n_small_at(k + 1) - n_small_at(k) > n_small_at(steepest + 1) - n_small_at(steepest)) {
-            steepest = k;
+    auto rise = [&](std::size_t k) { return n_small_at(k + 1) - n_small_at(k); };
+    // A rise the states above it do not keep is a spike, not a step: one state that found
+    // another minimum, whose neighbours are back on the branch. A rise persists when each of the
+    // next kPersistStates states above it keeps at least half of it; the largest persistent rise
+    // is the candidate (the largest of all when none persists, and then no transition).
+    constexpr std::size_t kPersistStates = 2;
+    auto persists = [&](std::size_t k) {
+        const double keep = n_small_at(k) + 0.5 * rise(k);
+        for (std::size_t m = k + 2; m <= std::min(k + 1 + kPersistStates, intervals); ++m) {
+            if (n_small_at(m) < keep) return false;
         }
-    }
+        return true;
+    };
+    auto steepest_of = [&](bool persistent_only) {
+        std::optional<std::size_t> best;
+        for (std::size_t k = skip; k + 1 < intervals; ++k) {
+            if (persistent_only && !persists(k)) continue;
+            if (!best || rise(k) > rise(*best)) best = k;
+        }
+        return best;
+    };
+    const std::optional<std::size_t> persistent = steepest_of(true);
+    const std::size_t steepest = persistent ? *persistent : *steepest_of(false);
     // Windows [first, first + window) of candidate intervals that contain the steepest one.
     const std::size_t lowest = steepest + 1 >= skip + window ? steepest + 1 - window : skip;
     const std::size_t highest = std::min(steepest, intervals - window);
@@ -103,7 +121,7 @@ BranchAnalysis analyze_branch(const std::vector<BranchState>& states,
         const double n = std::clamp(0.5 * (before.n_small + after.n_small), 0.0, 1.0);
         out.noise = std::sqrt(2.0 * n * (1.0 - n) / static_cast<double>(options.small_particles));
     }
-    out.second_transition = out.second_jump >= options.min_jump &&
+    out.second_transition = persistent.has_value() && out.second_jump >= options.min_jump &&
                             out.second_jump >= options.significance * out.noise &&
                             out.second_jump >= options.concentration * out.window_rise;
     return out;
