@@ -23,7 +23,9 @@ void RunMonitor::after_step(const Branch& branch, StateSampler& sampler, std::si
     if (step % 500 != 0) return;
     poll_cancel(branch, sampler);
     const double since = seconds_since(last_report_);
-    if (!report_ || since < 0.5) return;
+    // A new phase is reported at once, so that a caller sees every phase whatever the speed.
+    const bool new_phase = !last_phase_ || *last_phase_ != branch.cursor().phase;
+    if (!report_ || (since < 0.5 && !new_phase)) return;
     const double steps_per_second = static_cast<double>(step - last_report_step_) / since;
     report(branch, sampler, states, branch.remaining_steps() / steps_per_second);
 }
@@ -43,6 +45,7 @@ void RunMonitor::report(const Branch& branch, const StateSampler& sampler, std::
              states + sampler.pending()});
     last_report_ = now;
     last_report_step_ = step;
+    last_phase_ = branch.cursor().phase;
 }
 
 void RunMonitor::poll_cancel(const Branch& branch, StateSampler& sampler) const {

@@ -2,13 +2,15 @@
 /// RunMonitor: execute_run's two hooks (run.hpp) as the branch polls them. After every 500th
 /// step of a dynamic ramp and after each quasistatic jump it polls the cancel hook, and when
 /// asked to stop waits for the state workers and throws RunCancelled, leaving the last
-/// checkpoint. It sends a progress line at most once per 0.5 s of a ramp (with the ETA of the
-/// dynamic branch at the speed since the last line) and after each jump (ETA unknown: the
-/// relaxations' lengths are not known in advance). Neither hook changes the run's results.
+/// checkpoint. It sends a progress line at the first polled step of each phase of a ramp and at
+/// most once per 0.5 s after it (with the ETA of the dynamic branch at the speed since the last
+/// line), and after each jump (ETA unknown: the relaxations' lengths are not known in advance).
+/// Neither hook changes the run's results.
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "jamdem/protocol/branch.hpp"
@@ -41,6 +43,7 @@ private:
     std::string directory_;
     std::chrono::steady_clock::time_point last_report_ = std::chrono::steady_clock::now();
     std::uint64_t last_report_step_ = 0;
+    std::optional<BranchPhase> last_phase_;  // of the last line sent
 };
 
 }  // namespace jamdem
