@@ -106,7 +106,7 @@ void AtomicFile::write_through(std::string_view bytes) {
     while (left > 0) {
         const ssize_t wrote = ::write(fd_, data, left);
         if (wrote < 0) {
-            if (errno != EINTR) fail(errno);
+            if (errno != EINTR) write_failed(path_, errno);  // the destructor removes the file
             continue;
         }
         data += wrote;
@@ -125,13 +125,6 @@ void AtomicFile::commit() {
         ::unlink(temporary_.c_str());
         write_failed(path_, error);
     }
-}
-
-void AtomicFile::fail(int error) {
-    ::close(fd_);
-    fd_ = -1;
-    ::unlink(temporary_.c_str());
-    write_failed(path_, error);
 }
 
 void write_atomically(const std::string& path, std::string_view content) {

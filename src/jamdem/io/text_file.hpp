@@ -36,7 +36,6 @@ public:
 private:
     void flush();
     void write_through(std::string_view bytes);
-    [[noreturn]] void fail(int error);
 
     std::string path_;
     std::string temporary_;
