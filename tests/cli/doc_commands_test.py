@@ -58,6 +58,9 @@ RUNS = {
     "/usr/bin/python3 python/plot_sweep.py /tmp/sweep":
         "/usr/bin/python3 tests/python/synthetic_sweep.py synthetic && "
         "/usr/bin/python3 python/plot_sweep.py synthetic",
+    # docs/results.md (on the committed points, read only)
+    "/usr/bin/python3 python/finite_size.py results/finite_size/nl75 results/finite_size/nl300 "
+    "--also results/paper": "{} --out finite_size",
     # docs/analysis.md
     "jamdem furnas": "{}",
     # docs/config.md
@@ -204,7 +207,7 @@ def main():
     os.symlink(jamdem, os.path.join(scratch, "build/release/apps/jamdem/jamdem"))
     build = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(jamdem))))
     os.symlink(os.path.join(build, "python"), os.path.join(scratch, "build/release/python"))
-    for d in ("configs", "python", "tests", "examples"):
+    for d in ("configs", "python", "tests", "examples", "results"):
         os.symlink(os.path.join(repo, d), os.path.join(scratch, d))
 
     documented = set()

@@ -1,0 +1,248 @@
+"""The finite-size study (docs/results.md, "Finite size"): φ_J, the second transition and the
+non-rattler fractions against the number of large spheres N_L, from the committed points of
+one or more `jamdem sweep` directories, with φ_J extrapolated to N_L → ∞.
+
+    /usr/bin/python3 python/finite_size.py DIR [DIR ...] [--also DIR ...] [--out DIR]
+
+Each DIR is a sweep directory (results/finite_size/nl75, ...); every point in
+DIR/points/*/summary.json that is complete counts, keyed by (δ, requested X_S, N_L). The
+points of an --also directory (results/paper) join only at the (δ, X_S) that the DIRs hold, so
+that the N = 6000 preset's points add the N_L they have there. Written to --out
+(default results/finite_size):
+
+- finite_size_table.csv: per (δ, X_S, N_L) the seeds, φ_J mean and standard deviation, the
+  seeds with a second transition, φ_J^c, n_L, n_S, n_S* and the largest single-interval rise of
+  n_S (`jump`, the step of the second transition where there is one) with its spread;
+- finite_size_fits.csv: per (δ, X_S) the least-squares fit of every seed's φ_J to
+  φ_J(N_L) = φ_∞ − a / √N_L, with standard errors from the residuals (nan with fewer than three
+  points or two distinct N_L);
+- finite_size.png and .pdf: φ_J against 1/√N_L with the fits, and the jump against N_L.
+
+Exit codes: 0 written, 2 a directory without complete points or bad arguments.
+"""
+
+import argparse
+import glob
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+PROG = "finite_size"
+
+TABLE_COLUMNS = [
+    "size_ratio", "x_small", "large", "particles", "seeds", "phi_j_mean", "phi_j_std",
+    "second_transition_count", "phi_jc_mean", "phi_jc_std", "n_large_mean", "n_small_mean",
+    "n_small_star_mean", "jump_mean", "jump_std",
+]
+FIT_COLUMNS = ["size_ratio", "x_small", "points", "large_min", "large_max", "phi_inf",
+               "phi_inf_stderr", "a", "a_stderr"]
+
+
+class InputError(Exception):
+    """A directory or summary.json that cannot be used; str() names it."""
+
+
+def read_points(directory):
+    """The complete points of a sweep directory, one dict per point (seed)."""
+    if not os.path.isdir(directory):
+        raise InputError(f"{directory}: no such directory")
+    rows = []
+    for path in sorted(glob.glob(os.path.join(directory, "points", "*", "summary.json"))):
+        try:
+            with open(path, encoding="utf-8") as f:
+                s = json.load(f)
+        except (OSError, ValueError) as e:
+            raise InputError(f"{path}: cannot read ({e})")
+        if not s.get("complete", False):
+            continue
+        try:
+            system, jam = s["system"], s["jamming"]
+            rise = jam["steepest_rise"]
+            second = bool(jam["second_transition"])
+            rows.append({
+                "size_ratio": float(system["size_ratio"]),
+                "x_small": float(system["x_small_requested"]),
+                "large": int(system["large_particles"]),
+                "particles": int(system["large_particles"]) + int(system["small_particles"]),
+                "seed": int(s["seed"]),
+                "phi_j": float(jam["phi_j"]),
+                "second_transition": second,
+                "phi_jc": float(rise["phi_jc"]) if second else math.nan,
+                "n_large": float(jam["n_large"]),
+                "n_small": float(jam["n_small"]),
+                "n_small_star": float(rise["n_small_star"]) if second else math.nan,
+                "jump": float(rise["jump"]),
+            })
+        except (KeyError, TypeError, ValueError) as e:
+            raise InputError(f"{path}: lacks or mistypes {e}")
+    if not rows:
+        raise InputError(f"{directory}: no complete point (points/*/summary.json)")
+    return rows
+
+
+def _key(row):
+    return (round(row["size_ratio"], 9), round(row["x_small"], 9))
+
+
+def _mean_std(values):
+    v = [x for x in values if math.isfinite(x)]
+    if not v:
+        return math.nan, math.nan
+    mean = sum(v) / len(v)
+    std = math.sqrt(sum((x - mean) ** 2 for x in v) / (len(v) - 1)) if len(v) > 1 else math.nan
+    return mean, std
+
+
+def joined_points(studied, also):
+    """The points of the studied directories, and those of the --also directories at the
+    studied (δ, X_S)."""
+    rows = [r for d in studied for r in d]
+    keys = {_key(r) for r in rows}
+    return rows + [r for d in also for r in d if _key(r) in keys]
+
+
+def table(rows):
+    """Rows grouped by (δ, X_S, N_L), in that order: seed means and sample standard
+    deviations (nan for one seed)."""
+    groups = {}
+    for r in rows:
+        groups.setdefault(_key(r) + (r["large"],), []).append(r)
+    out = []
+    for (delta, xs, large), g in sorted(groups.items()):
+        phi_j = _mean_std([r["phi_j"] for r in g])
+        phi_jc = _mean_std([r["phi_jc"] for r in g])
+        jump = _mean_std([r["jump"] for r in g])
+        out.append({
+            "size_ratio": delta, "x_small": xs, "large": large,
+            "particles": round(sum(r["particles"] for r in g) / len(g)), "seeds": len(g),
+            "phi_j_mean": phi_j[0], "phi_j_std": phi_j[1],
+            "second_transition_count": sum(r["second_transition"] for r in g),
+            "phi_jc_mean": phi_jc[0], "phi_jc_std": phi_jc[1],
+            "n_large_mean": _mean_std([r["n_large"] for r in g])[0],
+            "n_small_mean": _mean_std([r["n_small"] for r in g])[0],
+            "n_small_star_mean": _mean_std([r["n_small_star"] for r in g])[0],
+            "jump_mean": jump[0], "jump_std": jump[1],
+        })
+    return out
+
+
+def fit_inverse_sqrt(large, phi):
+    """Least squares of φ = φ_∞ − a / √N_L over the given points: (φ_∞, its standard error,
+    a, its standard error), the errors from the residuals' variance (n − 2 degrees of
+    freedom). All nan with fewer than three points or two distinct N_L."""
+    large = np.asarray(large, dtype=float)
+    phi = np.asarray(phi, dtype=float)
+    if len(phi) < 3 or len(np.unique(large)) < 2:
+        return (math.nan,) * 4
+    design = np.column_stack([np.ones_like(large), -1.0 / np.sqrt(large)])
+    coef, _, _, _ = np.linalg.lstsq(design, phi, rcond=None)
+    residual = phi - design @ coef
+    variance = float(residual @ residual) / (len(phi) - 2)
+    cov = variance * np.linalg.inv(design.T @ design)
+    return (float(coef[0]), math.sqrt(cov[0, 0]), float(coef[1]), math.sqrt(cov[1, 1]))
+
+
+def fits(rows):
+    """One fit per (δ, X_S), over every seed's φ_J at every N_L."""
+    groups = {}
+    for r in rows:
+        groups.setdefault(_key(r), []).append(r)
+    out = []
+    for (delta, xs), g in sorted(groups.items()):
+        large = [r["large"] for r in g]
+        phi_inf, phi_err, a, a_err = fit_inverse_sqrt(large, [r["phi_j"] for r in g])
+        out.append({"size_ratio": delta, "x_small": xs, "points": len(g),
+                    "large_min": min(large), "large_max": max(large), "phi_inf": phi_inf,
+                    "phi_inf_stderr": phi_err, "a": a, "a_stderr": a_err})
+    return out
+
+
+def write_csv(path, columns, rows):
+    """Written whole under a temporary name, then renamed."""
+    tmp = path + ".tmp"
+    with open(tmp, "w", encoding="utf-8") as f:
+        f.write(",".join(columns) + "\n")
+        for r in rows:
+            f.write(",".join(f"{r[c]:.10g}" if isinstance(r[c], float) else str(r[c])
+                             for c in columns) + "\n")
+    os.replace(tmp, path)
+
+
+def figure(table_rows, fit_rows, out_dir, written):
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
+    keys = sorted({(r["size_ratio"], r["x_small"]) for r in table_rows})
+    colours = {k: plt.get_cmap("tab10")(i % 10) for i, k in enumerate(keys)}
+    fit_of = {(f["size_ratio"], f["x_small"]): f for f in fit_rows}
+    for k in keys:
+        g = [r for r in table_rows if (r["size_ratio"], r["x_small"]) == k]
+        if len(g) < 2:
+            continue  # one N_L: nothing to say about its dependence
+        c = colours[k]
+        marker = "o" if k[0] < 0.2 else "s"
+        label = rf"$\delta$ = {k[0]:g}, $X_S$ = {k[1]:g}"
+        x = [1.0 / math.sqrt(r["large"]) for r in g]
+        left.errorbar(x, [r["phi_j_mean"] for r in g],
+                      yerr=[r["phi_j_std"] if math.isfinite(r["phi_j_std"]) else 0.0 for r in g],
+                      color=c, marker=marker, ls="none", capsize=3, label=label)
+        f = fit_of[k]
+        if math.isfinite(f["phi_inf"]):
+            xs = np.linspace(0.0, max(x), 20)
+            left.plot(xs, f["phi_inf"] - f["a"] * xs, color=c, lw=1)
+        for r in g:
+            right.errorbar([r["large"]], [r["jump_mean"]],
+                           yerr=[r["jump_std"] if math.isfinite(r["jump_std"]) else 0.0],
+                           color=c, marker=marker, capsize=3,
+                           mfc=c if r["second_transition_count"] * 2 >= r["seeds"] else "white")
+        right.plot([r["large"] for r in g], [r["jump_mean"] for r in g], color=c, lw=1)
+    left.set_xlabel(r"$1/\sqrt{N_L}$")
+    left.set_ylabel(r"$\phi_J$")
+    left.set_xlim(left=0.0)
+    left.legend(fontsize=8)
+    right.set_xscale("log")
+    right.set_xlabel(r"$N_L$")
+    right.set_ylabel(r"largest single-interval rise of $n_S$")
+    right.set_ylim(0.0, 1.0)
+    right.set_title("filled: a second transition in most seeds", fontsize=10)
+    os.makedirs(out_dir, exist_ok=True)
+    for ext in ("png", "pdf"):
+        path = os.path.join(out_dir, f"finite_size.{ext}")
+        fig.savefig(path, bbox_inches="tight", dpi=150)
+        written.append(path)
+    plt.close(fig)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog=PROG, description="The finite-size table, fits and "
+                                 "figure from jamdem sweep directories.")
+    ap.add_argument("directories", metavar="DIR", nargs="+")
+    ap.add_argument("--also", metavar="DIR", nargs="+", default=[],
+                    help="directories whose points join at the DIRs' (size ratio, X_S) only")
+    ap.add_argument("--out", metavar="DIR", default=os.path.join("results", "finite_size"),
+                    help="output directory (default results/finite_size)")
+    args = ap.parse_args(argv)
+    try:
+        rows = joined_points([read_points(d) for d in args.directories],
+                             [read_points(d) for d in args.also])
+    except InputError as e:
+        print(f"{PROG}: error: {e}", file=sys.stderr)
+        return 2
+    table_rows, fit_rows = table(rows), fits(rows)
+    os.makedirs(args.out, exist_ok=True)
+    written = []
+    for name, columns, data in (("finite_size_table.csv", TABLE_COLUMNS, table_rows),
+                                ("finite_size_fits.csv", FIT_COLUMNS, fit_rows)):
+        path = os.path.join(args.out, name)
+        write_csv(path, columns, data)
+        written.append(path)
+    figure(table_rows, fit_rows, args.out, written)
+    for path in written:
+        print(path)
+    return 0

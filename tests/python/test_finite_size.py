@@ -1,0 +1,138 @@
+"""Tests of python/finite_size.py on made-up sweep directories.
+
+    /usr/bin/python3 -m unittest discover -s tests/python
+"""
+
+import csv
+import json
+import math
+import os
+import random
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+SCRIPT = os.path.join(ROOT, "python", "finite_size.py")
+sys.path.insert(0, os.path.join(ROOT, "python"))
+
+import finite_size  # noqa: E402,F401 (puts the built package on the path)
+from jamdem.finite_size import (  # noqa: E402
+    fit_inverse_sqrt, joined_points, read_points, table)
+
+PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
+
+
+def write_point(sweep, delta, xs, large, seed, phi_j, jump, second=False, complete=True):
+    d = os.path.join(sweep, "points", f"d{delta:g}_x{xs:g}_s{seed}_nl{large}")
+    os.makedirs(d)
+    summary = {
+        "complete": complete, "seed": seed,
+        "system": {"size_ratio": delta, "x_small_requested": xs, "large_particles": large,
+                   "small_particles": 10 * large},
+        "jamming": {"phi_j": phi_j, "second_transition": second, "n_large": 0.98,
+                    "n_small": 0.01,
+                    "steepest_rise": {"phi_jc": phi_j + 0.02, "n_small_star": 0.9,
+                                      "jump": jump}},
+    }
+    with open(os.path.join(d, "summary.json"), "w", encoding="utf-8") as f:
+        json.dump(summary, f)
+
+
+class FitTest(unittest.TestCase):
+    def test_exact_data_give_the_parameters_and_no_error(self):
+        large = [75, 75, 300, 300, 1200]
+        phi = [0.80 - 0.3 / math.sqrt(n) for n in large]
+        phi_inf, phi_err, a, a_err = fit_inverse_sqrt(large, phi)
+        self.assertAlmostEqual(phi_inf, 0.80, places=12)
+        self.assertAlmostEqual(a, 0.3, places=10)
+        self.assertLess(phi_err, 1e-12)
+        self.assertLess(a_err, 1e-10)
+
+    def test_noisy_data_bracket_the_limit(self):
+        rng = random.Random(3)
+        misses, slopes = 0, []
+        for _ in range(200):
+            large = [75] * 3 + [300] * 3 + [1200] * 2
+            phi = [0.78 + 0.2 / math.sqrt(n) + rng.gauss(0.0, 0.005) for n in large]
+            phi_inf, phi_err, a, _ = fit_inverse_sqrt(large, phi)
+            slopes.append(a)
+            misses += abs(phi_inf - 0.78) > 2.0 * phi_err
+        # Two standard errors hold the true limit in ~91 % of the fits (t with 6 dof).
+        self.assertLess(misses, 30)
+        self.assertAlmostEqual(sum(slopes) / len(slopes), -0.2, delta=0.02)
+
+    def test_one_size_or_two_points_give_no_fit(self):
+        self.assertTrue(all(math.isnan(v) for v in fit_inverse_sqrt([75, 75, 75], [0.7] * 3)))
+        self.assertTrue(all(math.isnan(v) for v in fit_inverse_sqrt([75, 300], [0.7, 0.71])))
+
+
+class TableTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="finite_size_test_")
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def test_seeds_are_grouped_by_size_and_incomplete_points_skipped(self):
+        a = os.path.join(self.tmp, "nl75")
+        write_point(a, 0.15, 0.2, 75, 1, 0.79, 0.8, second=True)
+        write_point(a, 0.15, 0.2, 75, 2, 0.81, 0.6, second=True)
+        write_point(a, 0.15, 0.2, 75, 3, 0.99, 0.1, complete=False)
+        write_point(a, 0.15, 0.2, 300, 1, 0.80, 0.7, second=False)
+        rows = table(read_points(a))
+        self.assertEqual([(r["large"], r["seeds"]) for r in rows], [(75, 2), (300, 1)])
+        r = rows[0]
+        self.assertAlmostEqual(r["phi_j_mean"], 0.80)
+        self.assertAlmostEqual(r["phi_j_std"], math.sqrt(2) * 0.01)
+        self.assertAlmostEqual(r["jump_mean"], 0.7)
+        self.assertEqual(r["second_transition_count"], 2)
+        self.assertAlmostEqual(r["phi_jc_mean"], 0.82)
+        self.assertTrue(math.isnan(rows[1]["phi_j_std"]))  # one seed
+        self.assertTrue(math.isnan(rows[1]["phi_jc_mean"]))  # no transition
+
+    def test_also_directories_join_at_the_studied_points_only(self):
+        a, b, c = (os.path.join(self.tmp, n) for n in "abc")
+        write_point(a, 0.15, 0.2, 75, 1, 0.79, 0.8)
+        write_point(b, 0.28, 0.1, 300, 1, 0.70, 0.1)
+        write_point(c, 0.15, 0.2, 80, 1, 0.80, 0.7)
+        write_point(c, 0.5, 0.3, 6000, 1, 0.70, 0.1)
+        rows = joined_points([read_points(a), read_points(b)], [read_points(c)])
+        self.assertEqual(sorted((r["size_ratio"], r["x_small"], r["large"]) for r in rows),
+                         [(0.15, 0.2, 75), (0.15, 0.2, 80), (0.28, 0.1, 300)])
+
+    def test_the_command_writes_the_tables_and_the_figure(self):
+        a = os.path.join(self.tmp, "nl")
+        for large, phi in ((75, 0.76), (300, 0.77), (1200, 0.775)):
+            for seed in (1, 2):
+                write_point(a, 0.15, 0.2, large, seed, phi + 0.002 * seed, 0.7, second=True)
+        out = os.path.join(self.tmp, "out")
+        r = subprocess.run([PYTHON, SCRIPT, a, "--out", out], capture_output=True, text=True,
+                           timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        for name in ("finite_size_table.csv", "finite_size_fits.csv", "finite_size.png",
+                     "finite_size.pdf"):
+            self.assertIn(os.path.join(out, name), r.stdout.splitlines())
+        with open(os.path.join(out, "finite_size_fits.csv"), encoding="utf-8") as f:
+            fit = list(csv.DictReader(f))
+        self.assertEqual(len(fit), 1)
+        self.assertEqual(fit[0]["points"], "6")
+        self.assertGreater(float(fit[0]["phi_inf"]), 0.775)
+
+    def test_a_directory_without_points_is_a_one_line_error(self):
+        empty = os.path.join(self.tmp, "empty")
+        os.makedirs(empty)
+        for d in (empty, os.path.join(self.tmp, "missing")):
+            r = subprocess.run([PYTHON, SCRIPT, d, "--out", os.path.join(self.tmp, "o")],
+                               capture_output=True, text=True, timeout=300)
+            self.assertEqual(r.returncode, 2)
+            self.assertEqual(len(r.stderr.strip().splitlines()), 1, r.stderr)
+            self.assertIn(d, r.stderr)
+            self.assertFalse(os.path.exists(os.path.join(self.tmp, "o")))
+
+
+if __name__ == "__main__":
+    unittest.main()
