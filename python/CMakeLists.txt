@@ -23,7 +23,7 @@ target_link_libraries(_jamdem PRIVATE jamdem::jamdem jamdem_flags)
 set_target_properties(_jamdem PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package}
                       CXX_VISIBILITY_PRESET hidden)
 
-set(sources __init__.py _config.py finite_size.py gsd.py plot.py)
+set(sources __init__.py _config.py finite_size.py gsd.py lines.py plot.py points.py)
 foreach(f IN LISTS sources)
   configure_file(jamdem/${f} ${package}/${f} COPYONLY)
 endforeach()

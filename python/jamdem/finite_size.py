@@ -22,8 +22,6 @@ Exit codes: 0 written, 2 a directory without complete points or bad arguments.
 """
 
 import argparse
-import glob
-import json
 import math
 import os
 import sys
@@ -35,6 +33,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from .points import InputError, key as _key, read_points  # noqa: E402,F401
+
 PROG = "finite_size"
 
 TABLE_COLUMNS = [
@@ -44,52 +44,6 @@ TABLE_COLUMNS = [
 ]
 FIT_COLUMNS = ["size_ratio", "x_small", "points", "large_min", "large_max", "phi_inf",
                "phi_inf_stderr", "a", "a_stderr"]
-
-
-class InputError(Exception):
-    """A directory or summary.json that cannot be used; str() names it."""
-
-
-def read_points(directory):
-    """The complete points of a sweep directory, one dict per point (seed)."""
-    if not os.path.isdir(directory):
-        raise InputError(f"{directory}: no such directory")
-    rows = []
-    for path in sorted(glob.glob(os.path.join(directory, "points", "*", "summary.json"))):
-        try:
-            with open(path, encoding="utf-8") as f:
-                s = json.load(f)
-        except (OSError, ValueError) as e:
-            raise InputError(f"{path}: cannot read ({e})")
-        if not s.get("complete", False):
-            continue
-        try:
-            system, jam = s["system"], s["jamming"]
-            rise = jam["steepest_rise"]
-            second = bool(jam["second_transition"])
-            rows.append({
-                "size_ratio": float(system["size_ratio"]),
-                "x_small": float(system["x_small_requested"]),
-                "large": int(system["large_particles"]),
-                "particles": int(system["large_particles"]) + int(system["small_particles"]),
-                "seed": int(s["seed"]),
-                "phi_j": float(jam["phi_j"]),
-                "second_transition": second,
-                "phi_jc": float(rise["phi_jc"]) if second else math.nan,
-                "n_large": float(jam["n_large"]),
-                "n_small": float(jam["n_small"]),
-                "n_small_star": float(rise["n_small_star"]) if second else math.nan,
-                "jump": float(rise["jump"]),
-            })
-        except (KeyError, TypeError, ValueError) as e:
-            raise InputError(f"{path}: lacks or mistypes {e}")
-    if not rows:
-        raise InputError(f"{directory}: no complete point (points/*/summary.json)")
-    return rows
-
-
-def _key(row):
-    return (round(row["size_ratio"], 9), round(row["x_small"], 9))
 
 
 def _mean_std(values):

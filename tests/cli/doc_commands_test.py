@@ -63,6 +63,7 @@ RUNS = {
     "--also results/paper": "{} --out finite_size",
     # docs/analysis.md
     "jamdem furnas": "{}",
+    "/usr/bin/python3 python/transition_lines.py results/paper": "{} --out transition_lines.csv",
     # docs/config.md
     "jamdem config --list": "{}",
     # docs/python.md
