@@ -33,7 +33,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .points import InputError, key as _key, read_points  # noqa: E402,F401
+from .points import InputError, key as _key, read_points, write_csv  # noqa: E402,F401
 
 PROG = "finite_size"
 
@@ -117,17 +117,6 @@ def fits(rows):
                     "large_min": min(large), "large_max": max(large), "phi_inf": phi_inf,
                     "phi_inf_stderr": phi_err, "a": a, "a_stderr": a_err})
     return out
-
-
-def write_csv(path, columns, rows):
-    """Written whole under a temporary name, then renamed."""
-    tmp = path + ".tmp"
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(",".join(columns) + "\n")
-        for r in rows:
-            f.write(",".join(f"{r[c]:.10g}" if isinstance(r[c], float) else str(r[c])
-                             for c in columns) + "\n")
-    os.replace(tmp, path)
 
 
 def figure(table_rows, fit_rows, out_dir, written):

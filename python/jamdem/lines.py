@@ -28,7 +28,7 @@ import sys
 
 import numpy as np
 
-from .points import InputError, key, read_points
+from .points import InputError, key, read_points, write_csv
 
 PROG = "transition_lines"
 COLUMNS = ["size_ratio", "x_small_points", "seeds_min", "line", "x_small_low",
@@ -122,17 +122,6 @@ def lines(rows):
     return out, (last, min(above) if above else math.nan)
 
 
-def write_csv(path, rows):
-    """Written whole under a temporary name, then renamed."""
-    tmp = path + ".tmp"
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(",".join(COLUMNS) + "\n")
-        for r in rows:
-            f.write(",".join(f"{r[c]:.10g}" if isinstance(r[c], float) else str(r[c])
-                             for c in COLUMNS) + "\n")
-    os.replace(tmp, path)
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(prog=PROG, description="Locate the additional line's onset "
                                  "and ends and the phi_J maximum from jamdem sweep directories.")
@@ -147,7 +136,7 @@ def main(argv=None):
         return 2
     table, (below, above) = lines(rows)
     out = args.out or os.path.join(args.directories[0], "transition_lines.csv")
-    write_csv(out, table)
+    write_csv(out, COLUMNS, table)
     if math.isnan(below):
         print(f"{PROG}: the additional line appears at no size ratio")
     else:

@@ -1,5 +1,6 @@
-"""The complete points of a `jamdem sweep` directory, read from each point's summary.json:
-what python/jamdem/finite_size.py and python/jamdem/lines.py analyse."""
+"""The complete points of a `jamdem sweep` directory, read from each point's summary.json,
+and the tables made from them: what python/jamdem/finite_size.py and python/jamdem/lines.py
+read and write."""
 
 import glob
 import json
@@ -52,3 +53,14 @@ def read_points(directory):
 def key(row):
     """(δ, requested X_S) of a point, rounded so that equal grid values compare equal."""
     return (round(row["size_ratio"], 9), round(row["x_small"], 9))
+
+
+def write_csv(path, columns, rows):
+    """A table of dicts, written whole under a temporary name and then renamed."""
+    tmp = path + ".tmp"
+    with open(tmp, "w", encoding="utf-8") as f:
+        f.write(",".join(columns) + "\n")
+        for r in rows:
+            f.write(",".join(f"{r[c]:.10g}" if isinstance(r[c], float) else str(r[c])
+                             for c in columns) + "\n")
+    os.replace(tmp, path)
