@@ -150,6 +150,23 @@ void peer_scaling(benchmark::State& state, char name, double size_ratio) {
         peak_rss_bytes() / static_cast<double>(sim.particles().size());
 }
 
+// Argument: N. The random start of configs/large_packing.toml (δ = 0.5, X_S = 0.3, φ_0 = 0.3,
+// at rest) as a run takes it: the packing, then the simulation with its neighbor list and
+// first forces (summary.json's wall_seconds_by_phase.random_start). One thread.
+void random_start(benchmark::State& state) {
+    const Material material;
+    const BidisperseCounts c = bidisperse_counts(static_cast<std::uint64_t>(state.range(0)), 0.5,
+                                                 0.3);
+    for (auto _ : state) {
+        Snapshot start = random_packing(bidisperse_kinds(c.large, c.small, 0.5, material), 0.3,
+                                        0.0, 1);
+        Simulation sim = paper_simulation(std::move(start), 0.5, 1);
+        benchmark::DoNotOptimize(sim.packing_fraction());
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+    state.counters["peak_rss_bytes/N"] = peak_rss_bytes() / static_cast<double>(state.range(0));
+}
+
 // Argument: tiles per axis. A fixed, short run of one-thread steps for a profiler that counts
 // rather than times (valgrind --tool=callgrind --cache-sim=yes
 // --toggle-collect='jamdem::Simulation::step*', docs/performance.md): kProfileSteps steps after
@@ -396,6 +413,7 @@ BENCHMARK_CAPTURE(peer_benchmark, a_deform, 'a', 0.15, -10.0)->MinTime(3.0)->Uni
 using jamdem::peer_scaling;
 using jamdem::peer_profile;
 using jamdem::fire_steps;
+using jamdem::random_start;
 using jamdem::delta_scaling;
 using jamdem::thread_speedup;
 using jamdem::exchange_cost;
@@ -412,6 +430,9 @@ BENCHMARK_CAPTURE(peer_profile, c, 'c', 1.0)->Arg(1)->Arg(3)->Arg(6)->ArgName("t
     ->Iterations(jamdem::kProfileSteps)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(peer_profile, a, 'a', 0.15)->Arg(1)->Arg(3)->Arg(6)->ArgName("tiles")
     ->Iterations(jamdem::kProfileSteps)->Unit(benchmark::kMillisecond);
+// The random start of the large case at N = 10⁵ and 10⁶.
+BENCHMARK(random_start)->Arg(100000)->Arg(1000000)->ArgName("N")->Iterations(1)
+    ->Unit(benchmark::kSecond);
 // FIRE steps (energy minimisation) on the peer packings pressed to φ = 0.80.
 BENCHMARK_CAPTURE(fire_steps, a, 'a', 0.15)->Arg(1)->Arg(3)->ArgName("tiles")
     ->MinTime(3.0)->Unit(benchmark::kMillisecond);

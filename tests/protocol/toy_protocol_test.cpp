@@ -106,7 +106,7 @@ ToyResult run_toy(const RunConfig& config, double target, std::uint64_t stop_aft
     sampler.sample(*sim, ++cursor.samples);
     checkpoint();
     const std::uint64_t evaluations = sim->step_count() * resolved.particles();
-    store.save_summary({sim->step_count(), {{"compression", evaluations}}, 0.0}, states);
+    store.save_summary({sim->step_count(), {{"compression", evaluations}}, {}, 0.0}, states);
     result.final = sim->state();
     return result;
 }

@@ -5,7 +5,21 @@ namespace jamdem {
 namespace {
 
 constexpr const char* kProtocol = "branch";
-constexpr std::uint64_t kCursorVersion = 1;
+constexpr std::uint64_t kCursorVersion = 2;
+
+// Version 1: the cursor without its seconds by phase.
+struct CursorV1 {
+    BranchPhase phase;
+    std::uint64_t phase_steps;
+    LogLengthRamp ramp;
+    std::uint64_t segment;
+    double wall_seconds;
+    std::uint64_t compression_evaluations;
+    std::uint64_t relaxation_evaluations;
+    std::uint64_t decompression_evaluations;
+    std::uint64_t discarded_evaluations;
+};
+static_assert(sizeof(CursorV1) == 88);
 
 }  // namespace
 
@@ -25,6 +39,19 @@ void BranchCursor::count(std::uint64_t evaluations) {
     if (std::uint64_t* c = counts[static_cast<int>(phase)]) *c += evaluations;
 }
 
+void BranchCursor::add_seconds(double seconds) {
+    double* buckets[] = {&compression_seconds, &relaxation_seconds, &decompression_seconds,
+                         &decompression_seconds};
+    *buckets[static_cast<int>(phase)] += seconds;
+}
+
+std::vector<std::pair<std::string, double>> phase_seconds(const BranchCursor& cursor) {
+    return {{"random_start", cursor.start_seconds},
+            {"compression", cursor.compression_seconds},
+            {"relaxation_at_phi_max", cursor.relaxation_seconds},
+            {"decompression", cursor.decompression_seconds}};
+}
+
 std::vector<std::pair<std::string, std::uint64_t>> force_evaluations(const BranchCursor& cursor) {
     return {{"compression", cursor.compression_evaluations},
             {"relaxation_at_phi_max", cursor.relaxation_evaluations},
@@ -37,7 +64,21 @@ ProtocolBlock cursor_block(const BranchCursor& cursor) {
 }
 
 BranchCursor read_cursor_block(const ProtocolBlock& block, const std::string& origin) {
-    return read_raw_block<BranchCursor>(block, kProtocol, kCursorVersion, origin);
+    if (block.version != 1) {
+        return read_raw_block<BranchCursor>(block, kProtocol, kCursorVersion, origin);
+    }
+    const auto old = read_raw_block<CursorV1>(block, kProtocol, 1, origin);
+    BranchCursor cursor;  // no seconds by phase
+    cursor.phase = old.phase;
+    cursor.phase_steps = old.phase_steps;
+    cursor.ramp = old.ramp;
+    cursor.segment = old.segment;
+    cursor.wall_seconds = old.wall_seconds;
+    cursor.compression_evaluations = old.compression_evaluations;
+    cursor.relaxation_evaluations = old.relaxation_evaluations;
+    cursor.decompression_evaluations = old.decompression_evaluations;
+    cursor.discarded_evaluations = old.discarded_evaluations;
+    return cursor;
 }
 
 }  // namespace jamdem

@@ -1,9 +1,10 @@
 #pragma once
 /// Where the decompression branch (run.hpp) is in its schedule and what it has spent: its
 /// phase, its place on the current ramp or grid, the wall time over sessions and the force
-/// evaluations by phase. The cursor is the protocol's checkpoint block "branch", version 1:
-/// the struct's raw bytes (checkpoint.hpp's raw_block), so a change of its layout is a new
-/// version; format-2 checkpoints held the same 88 bytes. It is plain data and does nothing.
+/// evaluations and wall time by phase. The cursor is the protocol's checkpoint block "branch",
+/// version 2: the struct's raw bytes (checkpoint.hpp's raw_block), so a change of its layout is
+/// a new version. Version 1 (and format-2 checkpoints) held the first 88 bytes, without the
+/// seconds by phase. It is plain data and does nothing.
 #include <cstdint>
 #include <string>
 #include <type_traits>
@@ -33,14 +34,24 @@ struct BranchCursor {
     std::uint64_t relaxation_evaluations = 0;  // at φ_max
     std::uint64_t decompression_evaluations = 0;
     std::uint64_t discarded_evaluations = 0;
+    // Wall time [s] by phase, accumulated over sessions like wall_seconds, which they sum to
+    // (but for the sessions of a run resumed from a version-1 cursor, before it).
+    double start_seconds = 0.0;  // the random start, up to the first step
+    double compression_seconds = 0.0;
+    double relaxation_seconds = 0.0;  // at φ_max
+    double decompression_seconds = 0.0;
 
     /// Adds `evaluations` to the counter of the current phase (none once done).
     void count(std::uint64_t evaluations);
+    /// Adds `seconds` to the wall time of the current phase (the decompression's once done).
+    void add_seconds(double seconds);
 };
-static_assert(std::is_trivially_copyable_v<BranchCursor> && sizeof(BranchCursor) == 88);
+static_assert(std::is_trivially_copyable_v<BranchCursor> && sizeof(BranchCursor) == 120);
 
 /// summary.json's force evaluations by phase, in its order.
 std::vector<std::pair<std::string, std::uint64_t>> force_evaluations(const BranchCursor& cursor);
+/// summary.json's wall seconds by phase, in its order.
+std::vector<std::pair<std::string, double>> phase_seconds(const BranchCursor& cursor);
 
 /// The cursor as the checkpoint's protocol block, and back (throws InputError naming `origin`
 /// when the block is another protocol's or another version's).

@@ -40,6 +40,13 @@ private:
     BranchCursor& cursor() { return branch_->cursor(); }
     void start(const SavedRun& saved);
     void checkpoint();
+    // Ends the current phase's stretch of wall time here: adds it to the cursor's seconds of
+    // that phase and its total, and starts the next stretch.
+    void account();
+    void enter(BranchPhase phase) {
+        account();
+        cursor().phase = phase;
+    }
     void checkpoint_when_due() {  // between quasistatic jumps (dynamic ramps: run_ramp)
         const std::uint64_t since = branch_->sim().step_count() - last_checkpoint_step_;
         if (since >= config_.output.checkpoint_every) checkpoint();
@@ -60,6 +67,7 @@ private:
     std::vector<StaticState> states_;
     StateSampler sampler_;
     std::chrono::steady_clock::time_point session_start_ = std::chrono::steady_clock::now();
+    std::chrono::steady_clock::time_point stretch_start_ = session_start_;
     double wall_at_load_ = 0.0;
     std::uint64_t last_checkpoint_step_ = 0;
 };
@@ -86,7 +94,7 @@ RunOutcome Driver::execute() {
                 checkpoint_when_due();
             }
             if (!quasistatic) run_ramp();
-            cursor().phase = BranchPhase::relax_max;
+            enter(BranchPhase::relax_max);
             checkpoint();
         } else if (cursor().phase == BranchPhase::relax_max) {
             const RelaxationResult r = relax(sim, config_.relaxation, resolved_.energy_scale);
@@ -94,13 +102,13 @@ RunOutcome Driver::execute() {
             sampler_.sample(sim, 0, r);
             if (adaptive()) cursor().segment = 0;
             const bool more = adaptive() ? last_grid_index(pc_) > 0 : branch_->begin_segment(1);
-            cursor().phase = more ? BranchPhase::decompress : BranchPhase::done;
+            enter(more ? BranchPhase::decompress : BranchPhase::done);
             checkpoint();
         } else if (adaptive()) {
             decompress_coarse_interval(*branch_, pc_, sampler_, states_, [this](double phi) {
                 return jump_to(phi, config_.relaxation);
             });
-            if (cursor().segment == last_grid_index(pc_)) cursor().phase = BranchPhase::done;
+            if (cursor().segment == last_grid_index(pc_)) enter(BranchPhase::done);
             cursor().phase == BranchPhase::done ? checkpoint() : checkpoint_when_due();
         } else {
             if (quasistatic) {
@@ -112,15 +120,16 @@ RunOutcome Driver::execute() {
             }
             sampler_.collect(/*wait_all=*/false);
             if (!branch_->begin_segment(cursor().segment + 1)) {
-                cursor().phase = BranchPhase::done;
+                enter(BranchPhase::done);
                 checkpoint();
             } else if (quasistatic) {
                 checkpoint_when_due();
             }
         }
     }
-    store_.save_summary({sim.step_count(), force_evaluations(cursor()), cursor().wall_seconds,
-                         sim.team().passes_on_copies(), sim.team().passes_in_place()},
+    store_.save_summary({sim.step_count(), force_evaluations(cursor()), phase_seconds(cursor()),
+                         cursor().wall_seconds, sim.team().passes_on_copies(),
+                         sim.team().passes_in_place()},
                         states_);
     return outcome(resumed, was_complete, cursor().wall_seconds);
 }
@@ -146,12 +155,24 @@ void Driver::start(const SavedRun& saved) {
     at_start.ramp = compression_ramp(pc_, sim.packing_fraction(), std::log(sim.box().lengths().x),
                                      resolved_.reference_contact_time, resolved_.time_step);
     branch_.emplace(config_, resolved_, std::move(sim), at_start, timeseries_header());
+    const auto now = std::chrono::steady_clock::now();
+    cursor().start_seconds = std::chrono::duration<double>(now - stretch_start_).count();
+    cursor().wall_seconds = cursor().start_seconds;
+    stretch_start_ = now;
+    wall_at_load_ = 0.0;
+}
+
+void Driver::account() {
+    const auto now = std::chrono::steady_clock::now();
+    cursor().add_seconds(std::chrono::duration<double>(now - stretch_start_).count());
+    stretch_start_ = now;
+    cursor().wall_seconds =
+        wall_at_load_ + std::chrono::duration<double>(now - session_start_).count();
 }
 
 void Driver::checkpoint() {
     sampler_.collect(/*wait_all=*/true);
-    const auto session = std::chrono::steady_clock::now() - session_start_;
-    cursor().wall_seconds = wall_at_load_ + std::chrono::duration<double>(session).count();
+    account();
     store_.save_checkpoint(branch_->sim(), cursor_block(cursor()), branch_->timeseries(), states_);
     last_checkpoint_step_ = branch_->sim().step_count();
 }

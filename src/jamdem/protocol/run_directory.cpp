@@ -1,5 +1,7 @@
 #include "jamdem/protocol/run_directory.hpp"
 
+#include <sys/resource.h>
+
 #include <chrono>
 
 #include <fmt/format.h>
@@ -251,6 +253,12 @@ void RunDirectory::save_summary(const RunSummary& summary, const std::vector<Sta
     j["static_states"] = {{"count", states.size()}, {"converged", converged}};
     j["jamming"] = to_json(analyze_static_states(states, resolved_.large, resolved_.small));
     j["wall_seconds"] = summary.wall_seconds;
+    auto& seconds = j["wall_seconds_by_phase"];
+    seconds = nlohmann::ordered_json::object();
+    for (const auto& [phase, s] : summary.phase_seconds) seconds[phase] = s;
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    j["peak_rss_bytes"] = 1024 * static_cast<std::uint64_t>(usage.ru_maxrss);
     j["checkpoint"] = {{"bytes", checkpoint_bytes_}, {"write_seconds", checkpoint_seconds_}};
     write_atomically(path("summary.json"), j.dump(2) + "\n");
 }

@@ -35,6 +35,7 @@ struct SavedRun {
 struct RunSummary {
     std::uint64_t steps = 0;
     std::vector<std::pair<std::string, std::uint64_t>> force_evaluations;
+    std::vector<std::pair<std::string, double>> phase_seconds;  // they sum to wall_seconds
     double wall_seconds = 0.0;
     // Two-thread passes of the branch's simulation, on the threads' copies and in place, since
     // this process started the run or resumed it (dynamics.exchange).
