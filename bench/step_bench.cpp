@@ -151,8 +151,8 @@ void peer_scaling(benchmark::State& state, char name, double size_ratio) {
 }
 
 // Argument: N. The random start of configs/large_packing.toml (δ = 0.5, X_S = 0.3, φ_0 = 0.3,
-// at rest) as a run takes it: the packing, then the simulation with its neighbor list and
-// first forces (summary.json's wall_seconds_by_phase.random_start). One thread.
+// at rest): the packing, then the simulation with its neighbor list and first forces. A run's
+// summary.json (wall_seconds_by_phase.random_start) adds writing start.data. One thread.
 void random_start(benchmark::State& state) {
     const Material material;
     const BidisperseCounts c = bidisperse_counts(static_cast<std::uint64_t>(state.range(0)), 0.5,

@@ -2,7 +2,7 @@
 """The finite-size table, fits and figure from sweep directories: the command line of
 jamdem.finite_size (python/jamdem/finite_size.py, which documents the files and exit codes).
 
-    /usr/bin/python3 python/finite_size.py DIR [DIR ...] [--out DIR]
+    /usr/bin/python3 python/finite_size.py DIR [DIR ...] [--also DIR ...] [--out DIR]
 """
 import os
 import sys

@@ -57,10 +57,11 @@ def _mean_std(values):
 
 def joined_points(studied, also):
     """The points of the studied directories, and those of the --also directories at the
-    studied (δ, X_S)."""
-    rows = [r for d in studied for r in d]
+    studied (δ, X_S); points of one species (N_L = 0 or N_S = 0) have no size to vary."""
+    rows = [r for d in studied for r in d if 0 < r["large"] < r["particles"]]
     keys = {_key(r) for r in rows}
-    return rows + [r for d in also for r in d if _key(r) in keys]
+    return rows + [r for d in also for r in d
+                   if _key(r) in keys and 0 < r["large"] < r["particles"]]
 
 
 def table(rows):
@@ -111,9 +112,11 @@ def fits(rows):
         groups.setdefault(_key(r), []).append(r)
     out = []
     for (delta, xs), g in sorted(groups.items()):
+        located = [r for r in g if math.isfinite(r["phi_j"])]
         large = [r["large"] for r in g]
-        phi_inf, phi_err, a, a_err = fit_inverse_sqrt(large, [r["phi_j"] for r in g])
-        out.append({"size_ratio": delta, "x_small": xs, "points": len(g),
+        phi_inf, phi_err, a, a_err = fit_inverse_sqrt([r["large"] for r in located],
+                                                      [r["phi_j"] for r in located])
+        out.append({"size_ratio": delta, "x_small": xs, "points": len(located),
                     "large_min": min(large), "large_max": max(large), "phi_inf": phi_inf,
                     "phi_inf_stderr": phi_err, "a": a, "a_stderr": a_err})
     return out

@@ -13,7 +13,9 @@ class InputError(Exception):
 
 
 def read_points(directory):
-    """The complete points of a sweep directory, one dict per point (seed)."""
+    """The complete points of a sweep directory, one dict per point (seed). φ_J, n_L and n_S
+    are nan unless the branch located φ_J (status "found"); `jump` (the largest rise of n_S
+    within one interval) is nan where the branch had no candidate for a second transition."""
     if not os.path.isdir(directory):
         raise InputError(f"{directory}: no such directory")
     rows = []
@@ -27,7 +29,10 @@ def read_points(directory):
             continue
         try:
             system, jam = s["system"], s["jamming"]
-            rise = jam["steepest_rise"]
+            # Only a branch that jams and unjams within its states locates φ_J; steepest_rise
+            # is there only where the branch had a candidate for a second transition.
+            found = jam["status"] == "found"
+            rise = jam.get("steepest_rise")
             second = bool(jam["second_transition"])
             rows.append({
                 "size_ratio": float(system["size_ratio"]),
@@ -35,13 +40,14 @@ def read_points(directory):
                 "large": int(system["large_particles"]),
                 "particles": int(system["large_particles"]) + int(system["small_particles"]),
                 "seed": int(s["seed"]),
-                "phi_j": float(jam["phi_j"]),
+                "status": str(jam["status"]),
+                "phi_j": float(jam["phi_j"]) if found else math.nan,
                 "second_transition": second,
                 "phi_jc": float(rise["phi_jc"]) if second else math.nan,
-                "n_large": float(jam["n_large"]),
-                "n_small": float(jam["n_small"]),
+                "n_large": float(jam["n_large"]) if found else math.nan,
+                "n_small": float(jam["n_small"]) if found else math.nan,
                 "n_small_star": float(rise["n_small_star"]) if second else math.nan,
-                "jump": float(rise["jump"]),
+                "jump": float(rise["jump"]) if rise is not None else math.nan,
             })
         except (KeyError, TypeError, ValueError) as e:
             raise InputError(f"{path}: lacks or mistypes {e}")

@@ -55,8 +55,9 @@ bytes=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1])
     || fail "summary.json checkpoint bytes $bytes, checkpoint.bin $(stat -c %s "$work/uncapped/checkpoint.bin")"
 # summary.json's wall seconds by phase add up to its wall_seconds, each phase that ran took
 # time, and the process's peak memory is there.
-phases_add_up() {  # phases_add_up SUMMARY_JSON: prints the phases' seconds or fails
-    /usr/bin/python3 - "$1" <<'PY' || fail "$1: wall seconds by phase do not add up"
+phases_add_up() {  # phases_add_up SUMMARY_JSON: prints the phases' seconds, or why not (rc 1)
+    /usr/bin/python3 - "$1" 2>&1 <<'PY'
+
 import json, sys
 s = json.load(open(sys.argv[1]))
 p = s["wall_seconds_by_phase"]
@@ -67,7 +68,11 @@ assert s["peak_rss_bytes"] > 2**20, s["peak_rss_bytes"]
 print(" ".join(f"{k} {v:.3f}" for k, v in p.items()), "peak", s["peak_rss_bytes"])
 PY
 }
-echo "ok: wall seconds by phase add up: $(phases_add_up "$work/uncapped/summary.json")"
+if line=$(phases_add_up "$work/uncapped/summary.json"); then
+    echo "ok: wall seconds by phase add up: $line"
+else
+    fail "wall seconds by phase: $line"
+fi
 # summary.json says how the run's threads shared its steps (dynamics.exchange).
 threads=$(/usr/bin/python3 -c 'import json, sys; t = json.load(open(sys.argv[1]))["threads"]
 print(t["dynamics"], t["exchange"], t["passes_on_copies"] + t["passes_in_place"])' \
@@ -120,8 +125,12 @@ kill_and_resume() {  # kill_and_resume [--early] NAME ARGS...: --early kills at 
         [ -e "$f" ] || continue  # no snapshots (output.snapshot_every = 0)
         cmp -s "$f" "$killed/snapshots/$(basename "$f")" || fail "$name: snapshot $(basename "$f") differs"
     done
-    echo "ok: $name: wall seconds by phase add up after kill and resume:" \
-        "$(phases_add_up "$killed/summary.json")"
+    local line
+    if line=$(phases_add_up "$killed/summary.json"); then
+        echo "ok: $name: wall seconds by phase add up after kill and resume: $line"
+    else
+        fail "$name: wall seconds by phase after kill and resume: $line"
+    fi
     out=$("$jamdem" run "${args[@]}" -o "$killed")
     grep -q "already complete" <<<"$out" || fail "$name: third run did not report completion: $out"
 }

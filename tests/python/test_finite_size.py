@@ -21,23 +21,25 @@ sys.path.insert(0, os.path.join(ROOT, "python"))
 
 import finite_size  # noqa: E402,F401 (puts the built package on the path)
 from jamdem.finite_size import (  # noqa: E402
-    fit_inverse_sqrt, joined_points, read_points, table)
+    fit_inverse_sqrt, fits, joined_points, read_points, table)
 
 PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 
 
-def write_point(sweep, delta, xs, large, seed, phi_j, jump, second=False, complete=True):
+def write_point(sweep, delta, xs, large, seed, phi_j, jump, second=False, complete=True,
+                status="found"):
     d = os.path.join(sweep, "points", f"d{delta:g}_x{xs:g}_s{seed}_nl{large}")
     os.makedirs(d)
     summary = {
         "complete": complete, "seed": seed,
         "system": {"size_ratio": delta, "x_small_requested": xs, "large_particles": large,
                    "small_particles": 10 * large},
-        "jamming": {"phi_j": phi_j, "second_transition": second, "n_large": 0.98,
-                    "n_small": 0.01,
-                    "steepest_rise": {"phi_jc": phi_j + 0.02, "n_small_star": 0.9,
-                                      "jump": jump}},
+        "jamming": {"status": status, "phi_j": phi_j, "second_transition": second,
+                    "n_large": 0.98, "n_small": 0.01},
     }
+    if jump is not None:  # a branch without a candidate for a second transition has none
+        summary["jamming"]["steepest_rise"] = {"phi_jc": phi_j + 0.02, "n_small_star": 0.9,
+                                               "jump": jump}
     with open(os.path.join(d, "summary.json"), "w", encoding="utf-8") as f:
         json.dump(summary, f)
 
@@ -93,6 +95,24 @@ class TableTest(unittest.TestCase):
         self.assertAlmostEqual(r["phi_jc_mean"], 0.82)
         self.assertTrue(math.isnan(rows[1]["phi_j_std"]))  # one seed
         self.assertTrue(math.isnan(rows[1]["phi_jc_mean"]))  # no transition
+
+    def test_a_branch_that_did_not_locate_phi_j_counts_as_a_seed_without_numbers(self):
+        a = os.path.join(self.tmp, "nl75")
+        write_point(a, 0.15, 0.2, 75, 1, 0.79, 0.8)
+        write_point(a, 0.15, 0.2, 75, 2, 0.0, None, status="never_jammed")
+        write_point(a, 0.15, 0.2, 300, 1, 0.80, 0.7)
+        write_point(a, 0.15, 0.2, 1200, 1, 0.81, 0.7)
+        rows = read_points(a)
+        never = [r for r in rows if r["status"] == "never_jammed"]
+        self.assertEqual(len(never), 1)
+        self.assertTrue(math.isnan(never[0]["phi_j"]) and math.isnan(never[0]["jump"]))
+        r = table(rows)[0]
+        self.assertEqual(r["seeds"], 2)
+        self.assertAlmostEqual(r["phi_j_mean"], 0.79)
+        self.assertAlmostEqual(r["jump_mean"], 0.8)
+        fit = fits(rows)[0]
+        self.assertEqual(fit["points"], 3)
+        self.assertTrue(math.isfinite(fit["phi_inf"]))
 
     def test_also_directories_join_at_the_studied_points_only(self):
         a, b, c = (os.path.join(self.tmp, n) for n in "abc")

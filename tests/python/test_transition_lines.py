@@ -20,7 +20,8 @@ sys.path.insert(0, os.path.join(ROOT, "python"))
 sys.path.insert(0, HERE)
 
 import transition_lines  # noqa: E402,F401 (puts the built package on the path)
-from jamdem.lines import lines, present  # noqa: E402
+from jamdem.lines import ABSENT, PRESENT, UNDECIDED, lines, presence  # noqa: E402
+from jamdem.points import read_points  # noqa: E402
 from test_finite_size import write_point  # noqa: E402
 
 PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
@@ -50,11 +51,13 @@ class LinesTest(unittest.TestCase):
                                 second=transitions(d, xs, s))
 
     def test_presence_needs_two_thirds_of_the_seeds_and_two(self):
-        self.assertTrue(present(3, 2))
-        self.assertTrue(present(2, 2))
-        self.assertFalse(present(3, 1))
-        self.assertFalse(present(1, 1))
-        self.assertFalse(present(4, 2))
+        self.assertEqual(presence(3, 2), PRESENT)
+        self.assertEqual(presence(2, 2), PRESENT)
+        self.assertEqual(presence(3, 1), ABSENT)
+        self.assertEqual(presence(4, 2), ABSENT)
+        self.assertEqual(presence(2, 0), ABSENT)
+        self.assertEqual(presence(1, 1), UNDECIDED)
+        self.assertEqual(presence(1, 0), UNDECIDED)
 
     def test_onset_and_ends_are_bracketed_by_the_grid(self):
         def transitions(d, xs, s):
@@ -64,26 +67,38 @@ class LinesTest(unittest.TestCase):
                 return xs == 0.14 and s <= 2  # two of three: present
             return xs == 0.14 and s == 1  # one of three: absent
         self.diagram(self.tmp, lambda d, xs: peaked(xs), transitions)
-        from jamdem.points import read_points
         rows, onset = lines(read_points(self.tmp))
         self.assertEqual(onset, (0.2, 0.25))
         by = {r["size_ratio"]: r for r in rows}
         self.assertEqual((by[0.15]["x_small_low_without"], by[0.15]["x_small_low"]), (0.08, 0.10))
         self.assertEqual((by[0.15]["x_small_high"], by[0.15]["x_small_high_without"]), (0.20, 0.22))
         self.assertEqual((by[0.2]["x_small_low"], by[0.2]["x_small_high"]), (0.14, 0.14))
-        self.assertEqual(by[0.25]["line"], 0)
+        self.assertEqual([by[d]["line"] for d in (0.15, 0.2, 0.25)], [PRESENT, PRESENT, ABSENT])
         self.assertTrue(math.isnan(by[0.25]["x_small_low"]))
+
+    def test_a_size_ratio_with_one_seed_decides_nothing(self):
+        # δ = 0.2 has one seed so far, with a transition everywhere; δ = 0.25 three, none.
+        self.diagram(self.tmp, lambda d, xs: peaked(xs), lambda d, xs, s: d == 0.15 and
+                     xs == 0.2, deltas=(0.15, 0.25))
+        self.diagram(self.tmp, lambda d, xs: peaked(xs), lambda d, xs, s: True, deltas=(0.2,),
+                     seeds=1)
+        rows, onset = lines(read_points(self.tmp))
+        by = {r["size_ratio"]: r for r in rows}
+        self.assertEqual(by[0.2]["line"], UNDECIDED)
+        self.assertEqual(onset, (0.15, 0.25))
+        self.assertTrue(math.isnan(by[0.2]["x_small_star"]))  # one seed: no error to give
+        self.assertEqual(by[0.2]["x_small_star_flat"], 0)
 
     def test_the_maximum_is_found_within_its_errors_and_a_plateau_is_flat(self):
         def phi_j(d, xs):
             return peaked(xs) if d < 0.5 else 0.65 + 0.01 * xs  # rising to the grid's end
         self.diagram(self.tmp, phi_j, lambda d, xs, s: False, deltas=(0.15, 0.7))
-        from jamdem.points import read_points
         rows, onset = lines(read_points(self.tmp))
         self.assertTrue(math.isnan(onset[0]))
         peak, plateau = rows
         self.assertEqual(peak["x_small_star_flat"], 0)
         self.assertGreater(peak["x_small_star_err"], 0.0)
+        self.assertGreater(peak["x_small_star_bootstrap_maxima"], 0.9)
         self.assertLess(abs(peak["x_small_star"] - 0.21), 3.0 * peak["x_small_star_err"] + 0.005)
         self.assertEqual(plateau["x_small_star_flat"], 1)
         self.assertTrue(math.isnan(plateau["x_small_star"]))

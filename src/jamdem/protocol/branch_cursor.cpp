@@ -64,7 +64,7 @@ ProtocolBlock cursor_block(const BranchCursor& cursor) {
 }
 
 BranchCursor read_cursor_block(const ProtocolBlock& block, const std::string& origin) {
-    if (block.version != 1) {
+    if (block.name != kProtocol || block.version != 1) {
         return read_raw_block<BranchCursor>(block, kProtocol, kCursorVersion, origin);
     }
     const auto old = read_raw_block<CursorV1>(block, kProtocol, 1, origin);

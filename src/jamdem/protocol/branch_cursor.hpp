@@ -34,8 +34,8 @@ struct BranchCursor {
     std::uint64_t relaxation_evaluations = 0;  // at φ_max
     std::uint64_t decompression_evaluations = 0;
     std::uint64_t discarded_evaluations = 0;
-    // Wall time [s] by phase, accumulated over sessions like wall_seconds, which they sum to
-    // (but for the sessions of a run resumed from a version-1 cursor, before it).
+    // Wall time [s] by phase, accumulated over sessions like wall_seconds, which they sum to;
+    // the sessions before a resume from a version-1 cursor are in wall_seconds only.
     double start_seconds = 0.0;  // the random start, up to the first step
     double compression_seconds = 0.0;
     double relaxation_seconds = 0.0;  // at φ_max

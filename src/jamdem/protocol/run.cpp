@@ -41,7 +41,9 @@ private:
     void start(const SavedRun& saved);
     void checkpoint();
     // Ends the current phase's stretch of wall time here: adds it to the cursor's seconds of
-    // that phase and its total, and starts the next stretch.
+    // that phase and its total, and starts the next stretch. A resumed session's first stretch
+    // begins with reading the checkpoint, and the wait for the last states' workers counts in
+    // the decompression.
     void account();
     void enter(BranchPhase phase) {
         account();
@@ -157,9 +159,7 @@ void Driver::start(const SavedRun& saved) {
     branch_.emplace(config_, resolved_, std::move(sim), at_start, timeseries_header());
     const auto now = std::chrono::steady_clock::now();
     cursor().start_seconds = std::chrono::duration<double>(now - stretch_start_).count();
-    cursor().wall_seconds = cursor().start_seconds;
     stretch_start_ = now;
-    wall_at_load_ = 0.0;
 }
 
 void Driver::account() {

@@ -35,7 +35,9 @@ struct SavedRun {
 struct RunSummary {
     std::uint64_t steps = 0;
     std::vector<std::pair<std::string, std::uint64_t>> force_evaluations;
-    std::vector<std::pair<std::string, double>> phase_seconds;  // they sum to wall_seconds
+    // Parts of wall_seconds by phase (branch_cursor.hpp: all of it but for sessions before a
+    // resume from a version-1 checkpoint).
+    std::vector<std::pair<std::string, double>> phase_seconds;
     double wall_seconds = 0.0;
     // Two-thread passes of the branch's simulation, on the threads' copies and in place, since
     // this process started the run or resumed it (dynamics.exchange).
