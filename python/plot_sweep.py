@@ -4,17 +4,9 @@ of jamdem.plot (python/jamdem/plot.py, which documents the figures, files and ex
 
     /usr/bin/python3 python/plot_sweep.py SWEEP_DIR [--out DIR] [--fig2 DELTA,XS ...]
 """
-import os
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-# The package as scripts/build.sh builds it; without a build, an installed jamdem (not the
-# sources beside this script, which lack the compiled module).
-BUILD = os.path.join(os.path.dirname(HERE), "build", "release", "python")
-if os.path.isdir(os.path.join(BUILD, "jamdem")):
-    sys.path.insert(0, BUILD)
-else:
-    sys.path = [p for p in sys.path if os.path.abspath(p or ".") != HERE]
+import package_path  # noqa: F401 (puts the built or installed jamdem on sys.path)
 
 from jamdem.plot import *  # noqa: E402,F401,F403 (the figures' functions, for scripts and tests)
 from jamdem.plot import main  # noqa: E402

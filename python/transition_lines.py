@@ -4,16 +4,9 @@ line of jamdem.lines (python/jamdem/lines.py: the definitions, the file and the 
 
     /usr/bin/python3 python/transition_lines.py DIR [DIR ...] [--out FILE]
 """
-import os
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-# The package as scripts/build.sh builds it; without a build, an installed jamdem.
-BUILD = os.path.join(os.path.dirname(HERE), "build", "release", "python")
-if os.path.isdir(os.path.join(BUILD, "jamdem")):
-    sys.path.insert(0, BUILD)
-else:
-    sys.path = [p for p in sys.path if os.path.abspath(p or ".") != HERE]
+import package_path  # noqa: F401 (puts the built or installed jamdem on sys.path)
 
 from jamdem.lines import main  # noqa: E402
 
