@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "jamdem/core/error.hpp"
 #include "jamdem/io/config.hpp"
 #include "jamdem/protocol/sweep.hpp"
 
@@ -89,7 +90,39 @@ struct SweepOptions {
     std::string output;
     int jobs = 0;
     bool quiet = false;
+    bool tables_only = false;
 };
+
+void print_points(const std::vector<PointResult>& results, const std::string& directory) {
+    fmt::print("{:>6} {:>6} {:>5} {:>8} {:>8} {:>7} {:>7} {:>8}\n", "δ", "X_S", "seed", "φ_J",
+               "±", "n_L", "n_S", "φ_J^c");
+    for (const PointResult& r : results) {
+        fmt::print("{:>6.3f} {:>6.3f} {:>5} {:>8.4f} {:>8.4f} {:>7.3f} {:>7.3f} {:>8}\n",
+                   r.point.size_ratio, r.point.x_small, r.point.seed, r.branch.phi_j,
+                   r.branch.phi_j_resolution, r.branch.n_large, r.branch.n_small,
+                   r.branch.second_transition ? fmt::format("{:.4f}", r.branch.phi_jc) : "-");
+    }
+    fmt::print("tables: {0}/points.csv, {0}/summary.csv, {0}/furnas.csv\n", directory);
+}
+
+// --tables-only: the tables of the points already finished, nothing computed or locked, so
+// that it can run beside the sweeps computing the rest.
+void write_finished_tables(const SweepConfig& sweep, std::size_t total) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(std::filesystem::path(sweep.directory) / "points", ec)) {
+        throw InputError(fmt::format("sweep.directory = {}: holds no points/ directory, so no "
+                                     "finished points to tabulate",
+                                     sweep.directory));
+    }
+    const FinishedPoints found = finished_points(sweep);
+    write_sweep_tables(sweep, found.finished);
+    fmt::print("jamdem sweep: {} of {} points finished in {}/ (nothing computed); {} runs not "
+               "finished{}{}\n",
+               found.finished.size(), total, sweep.directory, found.unfinished_runs.size(),
+               found.unfinished_runs.empty() ? "" : ", first ",
+               found.unfinished_runs.empty() ? "" : found.unfinished_runs.front());
+    print_points(found.finished, sweep.directory);
+}
 
 void sweep_command(const SweepOptions& options) {
     std::vector<std::string> overrides = options.overrides;
@@ -97,6 +130,10 @@ void sweep_command(const SweepOptions& options) {
     const SweepConfig sweep = read_sweep_config(options.path, overrides);
     const std::vector<SweepPoint> points = sweep_points(sweep);
     const std::size_t total = points.size();
+    if (options.tables_only) {
+        write_finished_tables(sweep, total);
+        return;
+    }
 #ifdef JAMDEM_HAVE_MPI
     const MpiSession mpi;
     if (mpi.size() > 1) {
@@ -141,15 +178,7 @@ void sweep_command(const SweepOptions& options) {
     };
     const std::vector<PointResult> results = run_sweep(sweep, jobs, progress);
     if (terminal) fmt::print(stderr, "\n");
-    fmt::print("{:>6} {:>6} {:>5} {:>8} {:>8} {:>7} {:>7} {:>8}\n", "δ", "X_S", "seed", "φ_J",
-               "±", "n_L", "n_S", "φ_J^c");
-    for (const PointResult& r : results) {
-        fmt::print("{:>6.3f} {:>6.3f} {:>5} {:>8.4f} {:>8.4f} {:>7.3f} {:>7.3f} {:>8}\n",
-                   r.point.size_ratio, r.point.x_small, r.point.seed, r.branch.phi_j,
-                   r.branch.phi_j_resolution, r.branch.n_large, r.branch.n_small,
-                   r.branch.second_transition ? fmt::format("{:.4f}", r.branch.phi_jc) : "-");
-    }
-    fmt::print("tables: {0}/points.csv, {0}/summary.csv, {0}/furnas.csv\n", sweep.directory);
+    print_points(results, sweep.directory);
 }
 
 }  // namespace
@@ -166,6 +195,8 @@ void add_sweep(CLI::App& app) {
     command->add_option("--jobs,-j", options->jobs, "points run at once (default: all cores)")
         ->check(CLI::Range(1, 4096));
     command->add_flag("--quiet,-q", options->quiet, "no progress lines");
+    command->add_flag("--tables-only", options->tables_only,
+                      "compute nothing: write the tables of the points already finished");
     command->callback([options] { sweep_command(*options); });
 }
 

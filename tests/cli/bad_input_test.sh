@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Sixteen kinds of hostile input, each one line naming the key or file and exit code 2, with
+# Seventeen kinds of hostile input, each one line naming the key or file and exit code 2, with
 # nothing written: non-finite and out-of-range values, unknown keys, a seed beyond 64 bits, an
-# unstable time step, random bytes, truncated files, NaN coordinates, negative radii; and a
-# checkpoint whose arrays do not fit its run.
+# unstable time step, random bytes, truncated files, NaN coordinates, negative radii; a checkpoint whose arrays do not fit its
+# run; and tables asked of a sweep directory that holds no points.
 source "$(dirname "$0")/common.sh" "$@"
 configs=$(cd "$(dirname "$0")/../../configs" && pwd)
 data=$(cd "$(dirname "$0")/../data" && pwd)
@@ -34,6 +34,7 @@ bad "system.seed" -- "${run[@]}" --set system.seed=12345678901234567890
 bad "dynamics.time_step" -- "${run[@]}" --set dynamics.time_step=1e-3
 printf '[sweep]\nsize_ratios = [0.5]\nx_small = [nan]\nseeds = 1\n' >"$work/sweep.toml"
 bad "x_small" -- sweep -q "$work/sweep.toml" -o "$work/out"
+bad "sweep.directory" -- sweep -q "$configs/quick_diagram.toml" -o "$work/out" --tables-only
 
 LC_ALL=C awk 'BEGIN { srand(7); for (i = 0; i < 4096; i++) printf "%c", int(rand() * 256) }' >"$work/random.dump"
 printf 'ITEM: ' | cat - "$work/random.dump" >"$work/random_item.dump"

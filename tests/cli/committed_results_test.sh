@@ -3,7 +3,9 @@
 # of results/paper (and its onset sweep) and of results/finite_size/nl<N_L> (the finite-size
 # sweep with system.large_particles = N_L) is read back by `jamdem sweep` of its config file
 # without computing anything, whatever changed in the code since (the config's printer, keys
-# added with their defaults). Usage: committed_results_test.sh JAMDEM REPO_ROOT
+# added with their defaults); committed tables (points.csv, summary.csv, furnas.csv) are
+# those `jamdem sweep --tables-only` writes from the committed points. Usage:
+# committed_results_test.sh JAMDEM REPO_ROOT
 source "$(dirname "$0")/common.sh" "$1"
 repo=$2
 checked=0
@@ -36,6 +38,14 @@ print(j["system"]["size_ratio"], j["system"]["x_small_requested"], j["seed"])' "
     changed=$(find "$copy/points" -newer "$work/before" -type f ! -name jamdem.lock | head -3)
     [ -z "$changed" ] && echo "ok: $1: every finished point reads back complete" \
         || fail "$1: points were computed again: $changed"
+    # Committed tables are those of the committed points (`jamdem sweep --tables-only`).
+    [ -e "$tree/points.csv" ] || continue
+    "$jamdem" sweep -q "$config" -o "$copy" "${extra[@]}" --tables-only >/dev/null \
+        || fail "$1: --tables-only failed"
+    for t in points.csv summary.csv furnas.csv; do
+        cmp -s "$tree/$t" "$copy/$t" && echo "ok: $1/$t is the table of the committed points" \
+            || fail "$1/$t differs from the tables of the committed points"
+    done
 done
 echo "ok: $checked committed points checked"
 finish

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `jamdem sweep`: results do not depend on --jobs; a sweep killed mid-way resumes without
-# recomputing or losing a finished point, and ends with the same tables as a straight sweep.
+# recomputing or losing a finished point, and ends with the same tables as a straight sweep;
+# --tables-only tabulates what is finished without computing anything.
 source "$(dirname "$0")/common.sh" "$@"
 args=(-q "$configs/quick_diagram.toml" --set system.particles=400 --set protocol.phi_max=0.75
       --set protocol.phi_end=0.62 --set protocol.compression_rate=0.02
@@ -52,5 +53,23 @@ newer() { find "$work/committed/points" -newer "$work/before" -type f ! -name ja
     || fail "a kept point was recomputed: $(newer | head -3)"
 cmp -s <(table "$work/serial/points.csv") <(table "$work/committed/points.csv") \
     && echo "ok: its tables equal the straight sweep's" || fail "tables from the kept files differ"
+
+# --tables-only on a grid larger than what is finished: the tables of the finished points, the
+# runs missing counted, nothing computed or created.
+cp -r "$work/committed" "$work/partial"
+rm -f "$work/partial"/*.csv
+touch "$work/before"
+out=$("$jamdem" sweep "${args[@]}" --set "sweep.x_small=[0.0, 0.2, 0.3]" -o "$work/partial" \
+      --tables-only) || fail "--tables-only failed: $out"
+grep -q '^jamdem sweep: 6 of 8 points finished .*; 2 runs not finished, first d0.5_x0.3_s1$' <<<"$out" \
+    && echo "ok: --tables-only counts 6 of 8 points finished, 2 runs missing" \
+    || fail "--tables-only reports: $(head -1 <<<"$out")"
+[ "$(ls "$work/partial/points" | wc -l)" -eq 4 ] || fail "--tables-only created run directories"
+[ -z "$(find "$work/partial/points" -newer "$work/before" ! -name jamdem.lock)" ] \
+    || fail "--tables-only wrote into the points"
+cmp -s <(table "$work/serial/points.csv") <(table "$work/partial/points.csv") \
+    && cmp -s "$work/serial/summary.csv" "$work/partial/summary.csv" \
+    && echo "ok: its tables equal the straight sweep's over the finished points" \
+    || fail "--tables-only tables differ from the straight sweep's"
 
 finish

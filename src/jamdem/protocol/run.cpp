@@ -17,6 +17,12 @@ namespace jamdem {
 
 namespace {
 
+RunOutcome finished_outcome(const SavedRun& saved, const ResolvedRun& resolved) {
+    return {true, true, saved.states,
+            analyze_static_states(saved.states, resolved.large, resolved.small),
+            saved.wall_seconds};
+}
+
 // The compression/decompression branch (run.hpp): the schedule's phases in order over the
 // branch's motions (branch.hpp), its states sampled at φ_max and on the decompression grid,
 // checkpoints when due and the caller's hooks (run_monitor.hpp) after each step and jump.
@@ -76,10 +82,7 @@ private:
 
 RunOutcome Driver::execute() {
     const SavedRun saved = store_.open();
-    if (saved.kind == SavedRun::Kind::finished) {
-        states_ = saved.states;
-        return outcome(true, true, saved.wall_seconds);
-    }
+    if (saved.kind == SavedRun::Kind::finished) return finished_outcome(saved, resolved_);
     start(saved);
     const bool resumed = saved.kind == SavedRun::Kind::checkpoint;
     const bool was_complete = cursor().phase == BranchPhase::done;
@@ -199,6 +202,13 @@ RunOutcome execute_run(const RunConfig& config,
     RunDirectory directory(config, resolved);
     Driver driver(config, resolved, directory, report, cancelled);
     return driver.execute();
+}
+
+std::optional<RunOutcome> read_finished_run(const RunConfig& config) {
+    const ResolvedRun resolved = resolve_run(config);
+    SavedRun saved;
+    if (!RunDirectory(config, resolved).read_finished_run(saved)) return std::nullopt;
+    return finished_outcome(saved, resolved);
 }
 
 }  // namespace jamdem

@@ -11,6 +11,7 @@
 /// directory resumes from the last one and gives bit-identical results.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -52,5 +53,11 @@ struct RunCancelled : std::runtime_error {
 RunOutcome execute_run(const RunConfig& config,
                        const std::function<void(const RunProgress&)>& report = {},
                        const std::function<bool()>& cancelled = {});
+
+/// The outcome execute_run() would report for the finished run of `config` in
+/// config.output.directory, read back without computing or locking anything; nullopt when the
+/// directory holds no finished run of this configuration (none yet, one in progress, or
+/// another configuration's).
+std::optional<RunOutcome> read_finished_run(const RunConfig& config);
 
 }  // namespace jamdem

@@ -29,9 +29,12 @@ public:
                          const std::vector<StaticState>& states) override;
     void save_summary(const RunSummary& summary, const std::vector<StaticState>& states) override;
 
+    /// Fills `saved` (kind finished) and returns true when the directory holds the finished run
+    /// of this configuration. Takes no lock: a finished run's files no longer change.
+    bool read_finished_run(SavedRun& saved) const;
+
 private:
     std::string path(const std::string& name) const;
-    bool read_finished_run(SavedRun& saved) const;
     void read_checkpoint(SavedRun& saved) const;
 
     const RunConfig& config_;

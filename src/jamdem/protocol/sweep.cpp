@@ -11,6 +11,7 @@
 #include <map>
 #include <mutex>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -65,9 +66,10 @@ std::vector<SweepPoint> sweep_points(const SweepConfig& sweep) {
     return points;
 }
 
-PointResult run_point(const SweepPoint& point, const std::function<bool()>& cancelled) {
+namespace {
+
+PointResult point_result(const SweepPoint& point, const RunOutcome& outcome) {
     const ResolvedRun resolved = resolve_run(point.config);
-    const RunOutcome outcome = execute_run(point.config, {}, cancelled);
     PointResult r;
     r.point = point;
     r.large = resolved.large;
@@ -77,6 +79,25 @@ PointResult run_point(const SweepPoint& point, const std::function<bool()>& canc
     r.wall_seconds = outcome.wall_seconds;
     r.computed = !outcome.already_complete;
     return r;
+}
+
+}  // namespace
+
+PointResult run_point(const SweepPoint& point, const std::function<bool()>& cancelled) {
+    return point_result(point, execute_run(point.config, {}, cancelled));
+}
+
+FinishedPoints finished_points(const SweepConfig& sweep) {
+    FinishedPoints found;
+    std::set<std::string> unfinished;
+    for (const SweepPoint& point : sweep_points(sweep)) {
+        if (const std::optional<RunOutcome> outcome = read_finished_run(point.config)) {
+            found.finished.push_back(point_result(point, *outcome));
+        } else if (unfinished.insert(point.name).second) {
+            found.unfinished_runs.push_back(point.name);
+        }
+    }
+    return found;
 }
 
 std::vector<std::size_t> longest_first(const std::vector<SweepPoint>& points) {

@@ -57,6 +57,15 @@ struct SweepProgress {
     std::string busy;       // non-empty: the point is locked by another process (who holds it)
 };
 
+/// What a sweep directory holds of a sweep's points, read back without computing or locking
+/// anything (protocol/run.hpp, read_finished_run): the finished points in table order, and the
+/// runs not finished (not started, in progress or failed), each named once.
+struct FinishedPoints {
+    std::vector<PointResult> finished;
+    std::vector<std::string> unfinished_runs;
+};
+FinishedPoints finished_points(const SweepConfig& sweep);
+
 /// Runs every point not yet finished with `jobs` points at a time; returns all results in
 /// table order. report is called after every finished point and when a point is first found
 /// busy (from one thread at a time). Failed points are listed in one error of the gravest class
