@@ -381,6 +381,12 @@ std::string sweep(const std::string& path, const std::vector<std::string>& overr
     return config.directory;  // its tables hold the results
 }
 
+std::string sweep_tables(const std::string& path, const std::vector<std::string>& overrides) {
+    const SweepConfig config = read_sweep_config(path, overrides);
+    write_finished_tables(config);
+    return config.directory;
+}
+
 // ---- minimisation ----------------------------------------------------------------------------
 
 py::tuple minimize(const Packing& packing, double stiffness, const std::string& law,
@@ -551,6 +557,7 @@ PYBIND11_MODULE(_jamdem, m) {
     m.def("analyze", &analyze);
     m.def("run", &run);
     m.def("sweep", &sweep);
+    m.def("sweep_tables", &sweep_tables);
     m.def("minimize", &minimize);
     m.def("jamming_point", &jamming_point);
     m.def("furnas", &furnas);

@@ -9,7 +9,6 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "jamdem/core/error.hpp"
 #include "jamdem/io/config.hpp"
 #include "jamdem/protocol/sweep.hpp"
 
@@ -105,17 +104,9 @@ void print_points(const std::vector<PointResult>& results, const std::string& di
     fmt::print("tables: {0}/points.csv, {0}/summary.csv, {0}/furnas.csv\n", directory);
 }
 
-// --tables-only: the tables of the points already finished, nothing computed or locked, so
-// that it can run beside the sweeps computing the rest.
-void write_finished_tables(const SweepConfig& sweep, std::size_t total) {
-    std::error_code ec;
-    if (!std::filesystem::is_directory(std::filesystem::path(sweep.directory) / "points", ec)) {
-        throw InputError(fmt::format("sweep.directory = {}: holds no points/ directory, so no "
-                                     "finished points to tabulate",
-                                     sweep.directory));
-    }
-    const FinishedPoints found = finished_points(sweep);
-    write_sweep_tables(sweep, found.finished);
+// --tables-only: the tables of the points already finished, nothing computed.
+void tables_only(const SweepConfig& sweep, std::size_t total) {
+    const FinishedPoints found = write_finished_tables(sweep);
     fmt::print("jamdem sweep: {} of {} points finished in {}/ (nothing computed); {} runs not "
                "finished{}{}\n",
                found.finished.size(), total, sweep.directory, found.unfinished_runs.size(),
@@ -131,7 +122,7 @@ void sweep_command(const SweepOptions& options) {
     const std::vector<SweepPoint> points = sweep_points(sweep);
     const std::size_t total = points.size();
     if (options.tables_only) {
-        write_finished_tables(sweep, total);
+        tables_only(sweep, total);
         return;
     }
 #ifdef JAMDEM_HAVE_MPI

@@ -253,14 +253,18 @@ def run(config=None, directory=None, progress=None):
     return result
 
 
-def sweep(config, directory=None, jobs=1, progress=None):
+def sweep(config, directory=None, jobs=1, progress=None, tables_only=False):
     """One run per (delta, X_S, seed), as `jamdem sweep` (docs/sweep.md), `jobs` at a time.
 
     config: a sweep file's path or a dict with a "sweep" table (size_ratios, x_small, seeds,
     ...) and the run's sections. directory overrides sweep.directory. progress: called with a
     SweepProgress (done, total, eta_seconds) after every finished point. Ctrl-C and resuming as
-    for run(). Returns a SweepResult."""
+    for run(). tables_only: compute nothing, only tabulate the points already finished in the
+    directory (`jamdem sweep --tables-only`; ValueError if it holds no points). Returns a
+    SweepResult."""
     path, sets = _config.overrides(config)
     if directory is not None:
         sets.append(f"sweep.directory={_config.toml_value(os.fspath(directory), 'directory')}")
+    if tables_only:
+        return SweepResult(_jamdem.sweep_tables(path, sets))
     return SweepResult(_jamdem.sweep(path, sets, int(jobs), progress))

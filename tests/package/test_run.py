@@ -118,6 +118,12 @@ def test_a_cancelled_sweep_resumes(cli_run, tmp_path):
     with pytest.raises(KeyboardInterrupt):
         jamdem.sweep(config, tmp_path / "sweep", progress=progress)
     assert len(jamdem.read_table(tmp_path / "sweep" / "points.csv")) == 1
+    # Tabulating what is finished computes nothing: the second seed stays at its checkpoint.
+    partial = jamdem.sweep(config, tmp_path / "sweep", tables_only=True)
+    assert partial.points["seed"].tolist() == [1]
+    assert not (tmp_path / "sweep" / "points" / "d1_x0_s2" / "summary.json").exists()
+    with pytest.raises(ValueError, match="sweep.directory"):
+        jamdem.sweep(config, tmp_path / "empty", tables_only=True)
     s = jamdem.sweep(config, tmp_path / "sweep")
     assert s.points["seed"].tolist() == [1, 2]
     first = tmp_path / "sweep" / str(s.points["directory"][0])

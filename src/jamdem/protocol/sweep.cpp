@@ -87,7 +87,13 @@ PointResult run_point(const SweepPoint& point, const std::function<bool()>& canc
     return point_result(point, execute_run(point.config, {}, cancelled));
 }
 
-FinishedPoints finished_points(const SweepConfig& sweep) {
+FinishedPoints write_finished_tables(const SweepConfig& sweep) {
+    std::error_code ec;
+    if (!fs::is_directory(fs::path(sweep.directory) / "points", ec)) {
+        throw InputError(fmt::format("sweep.directory = {}: holds no points/ directory, so no "
+                                     "finished points to tabulate",
+                                     sweep.directory));
+    }
     FinishedPoints found;
     std::set<std::string> unfinished;
     for (const SweepPoint& point : sweep_points(sweep)) {
@@ -97,6 +103,7 @@ FinishedPoints finished_points(const SweepConfig& sweep) {
             found.unfinished_runs.push_back(point.name);
         }
     }
+    write_sweep_tables(sweep, found.finished);
     return found;
 }
 

@@ -57,14 +57,17 @@ struct SweepProgress {
     std::string busy;       // non-empty: the point is locked by another process (who holds it)
 };
 
-/// What a sweep directory holds of a sweep's points, read back without computing or locking
-/// anything (protocol/run.hpp, read_finished_run): the finished points in table order, and the
-/// runs not finished (not started, in progress or failed), each named once.
+/// What a sweep directory holds of a sweep's points: the finished points in table order, and
+/// the runs not finished (not started, in progress or failed), each named once.
 struct FinishedPoints {
     std::vector<PointResult> finished;
     std::vector<std::string> unfinished_runs;
 };
-FinishedPoints finished_points(const SweepConfig& sweep);
+/// Writes the tables of the points finished in the sweep directory, read back without
+/// computing or locking anything (protocol/run.hpp, read_finished_run), so that it can run
+/// beside the sweeps computing the rest. Throws InputError naming sweep.directory when that
+/// holds no points/.
+FinishedPoints write_finished_tables(const SweepConfig& sweep);
 
 /// Runs every point not yet finished with `jobs` points at a time; returns all results in
 /// table order. report is called after every finished point and when a point is first found
