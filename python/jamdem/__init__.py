@@ -260,8 +260,8 @@ def sweep(config, directory=None, jobs=1, progress=None, tables_only=False):
     ...) and the run's sections. directory overrides sweep.directory. progress: called with a
     SweepProgress (done, total, eta_seconds) after every finished point. Ctrl-C and resuming as
     for run(). tables_only: compute nothing, only tabulate the points already finished in the
-    directory (`jamdem sweep --tables-only`; ValueError if it holds no points). Returns a
-    SweepResult."""
+    directory (`jamdem sweep --tables-only`; ValueError if it has no points/ directory or a
+    point there holds a run of another configuration). Returns a SweepResult."""
     path, sets = _config.overrides(config)
     if directory is not None:
         sets.append(f"sweep.directory={_config.toml_value(os.fspath(directory), 'directory')}")

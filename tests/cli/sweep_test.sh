@@ -71,5 +71,14 @@ cmp -s <(table "$work/serial/points.csv") <(table "$work/partial/points.csv") \
     && cmp -s "$work/serial/summary.csv" "$work/partial/summary.csv" \
     && echo "ok: its tables equal the straight sweep's over the finished points" \
     || fail "--tables-only tables differ from the straight sweep's"
+# Points computed with other settings: refused in one line naming a point, tables untouched.
+cp "$work/partial/points.csv" "$work/points_before.csv"
+out=$("$jamdem" sweep "${args[@]}" --set relaxation.max_steps=4000 -o "$work/partial" \
+      --tables-only 2>&1 >/dev/null)
+rc=$?
+[ "$rc" -eq 2 ] && [ "$(wc -l <<<"$out")" -eq 1 ] && grep -q 'points/d.*another configuration' <<<"$out" \
+    && cmp -s "$work/points_before.csv" "$work/partial/points.csv" \
+    && echo "ok: --tables-only over points of another configuration: exit 2, '$out'" \
+    || fail "--tables-only over foreign points: exit $rc, '$out'"
 
 finish

@@ -119,11 +119,22 @@ def test_a_cancelled_sweep_resumes(cli_run, tmp_path):
         jamdem.sweep(config, tmp_path / "sweep", progress=progress)
     assert len(jamdem.read_table(tmp_path / "sweep" / "points.csv")) == 1
     # Tabulating what is finished computes nothing: the second seed stays at its checkpoint.
+    for table in ("points.csv", "summary.csv"):
+        (tmp_path / "sweep" / table).unlink()
+    second = tmp_path / "sweep" / "points" / "d1_x0_s2"
+    before = {p: p.stat().st_mtime_ns for p in second.rglob("*")}
     partial = jamdem.sweep(config, tmp_path / "sweep", tables_only=True)
     assert partial.points["seed"].tolist() == [1]
-    assert not (tmp_path / "sweep" / "points" / "d1_x0_s2" / "summary.json").exists()
+    assert partial.summary["seeds"].tolist() == [1]
+    assert {p: p.stat().st_mtime_ns for p in second.rglob("*")} == before
+    assert not (second / "summary.json").exists()
     with pytest.raises(ValueError, match="sweep.directory"):
         jamdem.sweep(config, tmp_path / "empty", tables_only=True)
+    # Points computed with other settings are refused, and the tables are left as they were.
+    other = dict(config, relaxation={"force_ratio": 1e-3})
+    with pytest.raises(ValueError, match="another configuration"):
+        jamdem.sweep(other, tmp_path / "sweep", tables_only=True)
+    assert len(jamdem.read_table(tmp_path / "sweep" / "points.csv")) == 1
     s = jamdem.sweep(config, tmp_path / "sweep")
     assert s.points["seed"].tolist() == [1, 2]
     first = tmp_path / "sweep" / str(s.points["directory"][0])

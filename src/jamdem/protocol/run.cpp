@@ -1,5 +1,7 @@
 #include "jamdem/protocol/run.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -206,9 +208,15 @@ RunOutcome execute_run(const RunConfig& config,
 
 std::optional<RunOutcome> read_finished_run(const RunConfig& config) {
     const ResolvedRun resolved = resolve_run(config);
+    const RunDirectory directory(config, resolved);
     SavedRun saved;
-    if (!RunDirectory(config, resolved).read_finished_run(saved)) return std::nullopt;
-    return finished_outcome(saved, resolved);
+    if (directory.read_finished_run(saved)) return finished_outcome(saved, resolved);
+    if (directory.holds_other_run()) {
+        throw InputError(fmt::format("output.directory = {}: holds a run of another configuration "
+                                     "(see its config.toml)",
+                                     config.output.directory));
+    }
+    return std::nullopt;
 }
 
 }  // namespace jamdem

@@ -56,8 +56,8 @@ RunOutcome execute_run(const RunConfig& config,
 
 /// The outcome execute_run() would report for the finished run of `config` in
 /// config.output.directory, read back without computing or locking anything; nullopt when the
-/// directory holds no finished run of this configuration (none yet, one in progress, or
-/// another configuration's).
+/// directory holds no finished run of this configuration yet (none, or one in progress).
+/// Throws InputError naming the directory when it holds a run of another configuration.
 std::optional<RunOutcome> read_finished_run(const RunConfig& config);
 
 }  // namespace jamdem

@@ -89,6 +89,13 @@ bool RunDirectory::read_finished_run(SavedRun& saved) const {
     return true;
 }
 
+bool RunDirectory::holds_other_run() const {
+    std::error_code ec;
+    const std::string config_path = path("config.toml");
+    return fs::exists(config_path, ec) &&
+           !same_run(read_maybe_gzipped(config_path), config_path, config_);
+}
+
 void RunDirectory::read_checkpoint(SavedRun& saved) const {
     saved.kind = SavedRun::Kind::checkpoint;
     saved.origin = path("checkpoint.bin");

@@ -32,6 +32,8 @@ public:
     /// Fills `saved` (kind finished) and returns true when the directory holds the finished run
     /// of this configuration. Takes no lock: a finished run's files no longer change.
     bool read_finished_run(SavedRun& saved) const;
+    /// Whether the directory holds config.toml of another configuration. Takes no lock.
+    bool holds_other_run() const;
 
 private:
     std::string path(const std::string& name) const;

@@ -89,7 +89,12 @@ PointResult run_point(const SweepPoint& point, const std::function<bool()>& canc
 
 FinishedPoints write_finished_tables(const SweepConfig& sweep) {
     std::error_code ec;
-    if (!fs::is_directory(fs::path(sweep.directory) / "points", ec)) {
+    const bool has_points = fs::is_directory(fs::path(sweep.directory) / "points", ec);
+    if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory) {
+        throw IoError(fmt::format("sweep.directory = {}: cannot inspect ({})", sweep.directory,
+                                  ec.message()));
+    }
+    if (!has_points) {
         throw InputError(fmt::format("sweep.directory = {}: holds no points/ directory, so no "
                                      "finished points to tabulate",
                                      sweep.directory));

@@ -64,9 +64,10 @@ struct FinishedPoints {
     std::vector<std::string> unfinished_runs;
 };
 /// Writes the tables of the points finished in the sweep directory, read back without
-/// computing or locking anything (protocol/run.hpp, read_finished_run), so that it can run
-/// beside the sweeps computing the rest. Throws InputError naming sweep.directory when that
-/// holds no points/.
+/// computing anything or locking any point (protocol/run.hpp, read_finished_run), so that it
+/// can run beside the sweeps computing the rest; only tables.lock is taken, as by every sweep.
+/// Throws InputError, before writing anything, naming sweep.directory when that holds no
+/// points/, or naming a point's directory that holds a run of another configuration.
 FinishedPoints write_finished_tables(const SweepConfig& sweep);
 
 /// Runs every point not yet finished with `jobs` points at a time; returns all results in
