@@ -88,6 +88,9 @@ EXEMPT = {
     "cmake --preset fuzz -G Ninja && cmake --build --preset fuzz && ctest --preset fuzz":
         "a clang build and 6 minutes of fuzzing (label fuzz, not in the default suite)",
     "ctest --preset fuzz": "the fuzz label: 60 s a target, in the fuzz build",
+    "jamdem sweep configs/paper_sweep.toml --tables-only":
+        "rewrites results/paper's tables; cli.committed_results runs it on a copy of the "
+        "committed points and compares with the committed tables",
     "ctest --preset release": "the suite that runs this test",
     "cmake --install": "install.consumer installs into a temporary prefix and uses it",
     "cmake --install build/release": "installs into /usr/local; install.consumer installs into "
