@@ -167,6 +167,23 @@ void random_start(benchmark::State& state) {
     state.counters["peak_rss_bytes/N"] = peak_rss_bytes() / static_cast<double>(state.range(0));
 }
 
+// Arguments: N, threads. One rebuild of the pair list (spatial sort, grid, outer and inner
+// lists, slabs), the cost FIRE pays whenever its particles have moved a skin: on the large
+// case's packing (δ = 0.5, X_S = 0.3, skin 0.5 d_S) from the random start pressed affinely to
+// φ = 0.75, where the named case rebuilds every ~30 FIRE steps. Items: particles.
+void list_rebuild(benchmark::State& state) {
+    const Material material;
+    const BidisperseCounts c =
+        bidisperse_counts(static_cast<std::uint64_t>(state.range(0)), 0.5, 0.3);
+    Snapshot start = random_packing(bidisperse_kinds(c.large, c.small, 0.5, material), 0.3, 0.0, 1);
+    deform_affinely(start.box, start.particles.position, std::cbrt(0.3 / 0.75));
+    Simulation sim = paper_simulation(std::move(start), 0.5, static_cast<int>(state.range(1)));
+    for (auto _ : state) sim.rebuild_neighbors();
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+    state.counters["pairs/N"] = static_cast<double>(sim.neighbors().outer_pairs().pair_count()) /
+                                static_cast<double>(state.range(0));
+}
+
 // Argument: tiles per axis. A fixed, short run of one-thread steps for a profiler that counts
 // rather than times (valgrind --tool=callgrind --cache-sim=yes
 // --toggle-collect='jamdem::Simulation::step*', docs/performance.md): kProfileSteps steps after
@@ -414,6 +431,7 @@ using jamdem::peer_scaling;
 using jamdem::peer_profile;
 using jamdem::fire_steps;
 using jamdem::random_start;
+using jamdem::list_rebuild;
 using jamdem::delta_scaling;
 using jamdem::thread_speedup;
 using jamdem::exchange_cost;
@@ -433,6 +451,9 @@ BENCHMARK_CAPTURE(peer_profile, a, 'a', 0.15)->Arg(1)->Arg(3)->Arg(6)->ArgName("
 // The random start of the large case at N = 10⁵ and 10⁶.
 BENCHMARK(random_start)->Arg(100000)->Arg(1000000)->ArgName("N")->Iterations(1)
     ->Unit(benchmark::kSecond);
+// One list rebuild of the large case's packing at φ = 0.75, N = 10⁵ and 10⁶, one and two threads.
+BENCHMARK(list_rebuild)->ArgsProduct({{100000, 1000000}, {1, 2}})->ArgNames({"N", "threads"})
+    ->MinTime(2.0)->Unit(benchmark::kMillisecond);
 // FIRE steps (energy minimisation) on the peer packings pressed to φ = 0.80.
 BENCHMARK_CAPTURE(fire_steps, a, 'a', 0.15)->Arg(1)->Arg(3)->ArgName("tiles")
     ->MinTime(3.0)->Unit(benchmark::kMillisecond);

@@ -194,5 +194,56 @@ TEST(VerletList, ListStaysCompleteWhileParticlesMoveAndBoxShrinks) {
     EXPECT_GT(verlet.refilter_count(), verlet.rebuild_count());
 }
 
+// A list update shared out over threads (rows of consecutive ranges found apart, then joined)
+// must give the lists of the update on one thread bit for bit, pair order and image codes
+// included: the force loop's sum order, and so every result, follows them. Splits into 1, 2, 3
+// and 7 ranges (one of them empty), for a rebuild and for a refilter.
+void expect_same_list(const PairList& got, const PairList& expected, const std::string& what) {
+    EXPECT_EQ(got.offsets, expected.offsets) << what;
+    EXPECT_EQ(got.neighbors, expected.neighbors) << what;
+    EXPECT_EQ(got.image, expected.image) << what;
+}
+
+TEST(VerletList, UpdateSharedOutOverRangesGivesTheOneThreadListsExactly) {
+    Snapshot s = test::random_system(2000, 0.5, 0.3, 0.5, 4);
+    const double skin = 0.5 * 0.5 * 1.5e-3;
+    VerletList whole(skin);
+    whole.rebuild(s.particles, s.box);
+    Rng rng(8);
+    Particles moved = s.particles;
+    for (auto& r : moved.position) {  // by up to a quarter of the skin: a refilter, no rebuild
+        r += Vec3{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)} * (0.15 * skin);
+    }
+    ASSERT_EQ(whole.update_needed(moved, s.box), ListUpdate::refilter);
+    VerletList refiltered = whole;
+    ASSERT_TRUE(refiltered.refresh(moved, s.box));
+    const auto n = static_cast<Index>(s.particles.size());
+    const std::vector<std::vector<Index>> splits{
+        {0, n}, {0, n / 2, n}, {0, 1, n / 3, n}, {0, 100, 100, 700, 701, 1500, 1999, n}};
+    for (const std::vector<Index>& cuts : splits) {
+        const std::string what = std::to_string(cuts.size() - 1) + " ranges";
+        std::vector<VerletList::Rows> rows(cuts.size() - 1);
+        VerletList split(skin);
+        split.begin_update(ListUpdate::rebuild, s.particles, s.box);
+        for (std::size_t r = 0; r + 1 < cuts.size(); ++r) {
+            split.update_rows(ListUpdate::rebuild, s.particles, s.box, {cuts[r], cuts[r + 1]},
+                              rows[r]);
+        }
+        split.finish_update(ListUpdate::rebuild, rows, s.particles, s.box);
+        expect_same_list(split.outer_pairs(), whole.outer_pairs(), what + ", rebuild, outer");
+        expect_same_list(split.pairs(), whole.pairs(), what + ", rebuild, inner");
+        EXPECT_EQ(split.rebuild_count(), 1u);
+
+        ASSERT_EQ(split.update_needed(moved, s.box), ListUpdate::refilter);
+        split.begin_update(ListUpdate::refilter, moved, s.box);
+        for (std::size_t r = 0; r + 1 < cuts.size(); ++r) {
+            split.update_rows(ListUpdate::refilter, moved, s.box, {cuts[r], cuts[r + 1]}, rows[r]);
+        }
+        split.finish_update(ListUpdate::refilter, rows, moved, s.box);
+        expect_same_list(split.pairs(), refiltered.pairs(), what + ", refilter");
+        EXPECT_EQ(split.update_needed(moved, s.box), ListUpdate::none) << what;
+    }
+}
+
 }  // namespace
 }  // namespace jamdem

@@ -13,31 +13,77 @@ ParticleTeam::ParticleTeam(Particles particles, PeriodicBox box, double skin, in
       neighbors_(skin),
       team_(threads),
       exchange_(exchange),
-      moved_(static_cast<std::size_t>(threads)) {
+      moved_(static_cast<std::size_t>(threads)),
+      list_rows_(static_cast<std::size_t>(threads)) {
     rebuild_neighbors();
 }
 
 void ParticleTeam::rebuild_neighbors() {
     store_copies();
-    copies_current_ = false;
-    double smallest = particles_.radius.empty() ? 0.0 : particles_.radius[0];
-    for (double r : particles_.radius) smallest = std::min(smallest, r);
-    for (auto& r : particles_.position) r = box_.wrap(r);
-    SpatialOrder sorted = spatial_order(particles_, box_, 2.0 * smallest + neighbors_.skin(),
-                                        2.0 * largest_radius(particles_) + neighbors_.skin());
-    reorder(particles_, sorted.order);
-    neighbors_.rebuild(particles_, box_);
-    // The slabs are used whatever the thread count, so that the sum order never changes.
-    schedule_.set(std::move(sorted.slab_starts), sorted.slab_classes, neighbors_.pairs(),
-                  team_.size());
+    run_list_update(ListUpdate::rebuild);
 }
 
 void ParticleTeam::refresh_neighbors() {
     store_copies();
-    if (neighbors_.refresh(particles_, box_)) {
-        schedule_.list_changed(neighbors_.pairs());  // a refilter changes the ghost pairs
+    const ListUpdate update = neighbors_.update_needed(particles_, box_);
+    if (update != ListUpdate::none) run_list_update(update);
+}
+
+void ParticleTeam::run_list_update(ListUpdate update) {
+    team_.run([&](int thread) { update_list(thread, update); });
+    rethrow_failure();
+}
+
+void ParticleTeam::update_list(int thread, ListUpdate update) {
+    if (update == ListUpdate::none) return;
+    if (thread == 0) {
+        try {
+            begin_list_update(update);
+        } catch (...) {  // e.g. a box shrunk below the list's reach
+            failure_ = std::current_exception();
+        }
+    }
+    team_.barrier();
+    if (failure_) return;
+    const auto n = static_cast<std::uint64_t>(particles_.size());
+    const auto threads = static_cast<std::uint64_t>(team_.size());
+    const auto t = static_cast<std::uint64_t>(thread);
+    const ParticleRange rows{static_cast<Index>(n * t / threads),
+                             static_cast<Index>(n * (t + 1) / threads)};
+    neighbors_.update_rows(update, particles_, box_, rows,
+                           list_rows_[static_cast<std::size_t>(thread)]);
+    team_.barrier();
+    if (thread == 0) {
+        try {
+            finish_list_update(update);
+        } catch (...) {
+            failure_ = std::current_exception();
+        }
+    }
+    team_.barrier();
+}
+
+void ParticleTeam::begin_list_update(ListUpdate update) {
+    if (update == ListUpdate::rebuild) {
+        copies_current_ = false;  // the particles are re-sorted
+        double smallest = particles_.radius.empty() ? 0.0 : particles_.radius[0];
+        for (double r : particles_.radius) smallest = std::min(smallest, r);
+        for (auto& r : particles_.position) r = box_.wrap(r);
+        sorted_ = spatial_order(particles_, box_, 2.0 * smallest + neighbors_.skin(),
+                                2.0 * largest_radius(particles_) + neighbors_.skin());
+        reorder(particles_, sorted_.order);
+    }
+    neighbors_.begin_update(update, particles_, box_);
+}
+
+void ParticleTeam::finish_list_update(ListUpdate update) {
+    neighbors_.finish_update(update, list_rows_, particles_, box_);
+    if (update == ListUpdate::rebuild) {
+        // The slabs are used whatever the thread count, so that the sum order never changes.
+        schedule_.set(std::move(sorted_.slab_starts), sorted_.slab_classes, neighbors_.pairs(),
+                      team_.size());
     } else {
-        rebuild_neighbors();
+        schedule_.list_changed(neighbors_.pairs());  // a refilter changes the ghost pairs
     }
 }
 
@@ -73,20 +119,14 @@ bool ParticleTeam::check_list(Lane& lane, const LargestDisplacements& mine, doub
             team_.barrier();
             if (thread == 0) copies_ahead_ = false;  // every thread has stored its own
         }
-        if (thread == 0) {
-            try {
-                if (neighbors_.refresh(particles_, box_)) {
-                    schedule_.list_changed(neighbors_.pairs());
-                } else {
-                    rebuild_neighbors();
-                }
-                if (on_copies_) copies_.plan(schedule_);  // the copies are filled after the barrier
-            } catch (...) {  // e.g. a box shrunk below the list's reach
-                failure_ = std::current_exception();
-            }
-        }
+        if (thread == 0) list_update_ = neighbors_.update_needed(particles_, box_);
         team_.barrier();
+        update_list(thread, list_update_);
         if (failure_) return false;
+        if (on_copies_) {  // the copies are filled after the barrier
+            if (thread == 0) copies_.plan(schedule_);
+            team_.barrier();
+        }
     }
     lane.share = schedule_.share(thread);  // a rebuild re-sorts the particles
     if (on_copies_) {

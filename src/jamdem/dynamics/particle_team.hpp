@@ -20,6 +20,7 @@
 #include "jamdem/config/run_config.hpp"
 #include "jamdem/dynamics/force_pass.hpp"
 #include "jamdem/dynamics/thread_views.hpp"
+#include "jamdem/neighbor/spatial_order.hpp"
 #include "jamdem/neighbor/verlet_list.hpp"
 
 namespace jamdem {
@@ -100,6 +101,15 @@ public:
 private:
     template <class Body>
     void run(const ContactModel& model, bool on_copies, Body&& body);
+    // The list update `update` on a team run of its own, outside a pass.
+    void run_list_update(ListUpdate update);
+    // Inside a team run, on every thread with the same `update`: the list's rows shared out
+    // over the threads between barriers, thread 0 doing the serial parts (a rebuild's wrap,
+    // spatial sort and binning first; joining the rows and the slabs last). A failure of the
+    // rebuild is left in failure_, and every thread returns.
+    void update_list(int thread, ListUpdate update);
+    void begin_list_update(ListUpdate update);  // thread 0
+    void finish_list_update(ListUpdate update);  // thread 0
     void store_copies();  // brings the shared arrays up to the copies' last pass
     void rethrow_failure();
 
@@ -115,6 +125,9 @@ private:
     bool copies_current_ = false;   // false after any change made outside a pass
     bool copies_ahead_ = false;     // the shared arrays lack the copies' last pass
     std::vector<LargestDisplacements> moved_;  // per thread, for check_list()
+    ListUpdate list_update_ = ListUpdate::none;  // check_list()'s, decided by thread 0
+    std::vector<VerletList::Rows> list_rows_;    // per thread: its rows of a list update
+    SpatialOrder sorted_;  // a rebuild's spatial order, from its start to its slabs
     std::exception_ptr failure_;                // of a rebuild inside the team
     std::uint64_t passes_on_copies_ = 0;
     std::uint64_t passes_in_place_ = 0;

@@ -61,7 +61,8 @@ void HierarchicalGrid::assign_levels(const Particles& particles, double skin) {
     }
 }
 
-void HierarchicalGrid::bin(const Particles& particles, const PeriodicBox& box, double skin) {
+void HierarchicalGrid::bin_levels(const Particles& particles, const PeriodicBox& box,
+                                  double skin) {
     const double lengths[3] = {box.lengths().x, box.lengths().y, box.lengths().z};
     for (auto& level : levels_) {
         const double min_cell = 2.0 * level.max_radius + skin;
@@ -111,6 +112,11 @@ void HierarchicalGrid::bin(const Particles& particles, const PeriodicBox& box, d
 
 void HierarchicalGrid::build(const Particles& particles, const PeriodicBox& box, double skin,
                              PairList& out) {
+    bin(particles, box, skin);
+    rows(particles, box, skin, {0, static_cast<Index>(particles.size())}, out);
+}
+
+void HierarchicalGrid::bin(const Particles& particles, const PeriodicBox& box, double skin) {
     assign_levels(particles, skin);
     const double max_reach = 2.0 * (levels_.empty() ? 0.0 : levels_.back().max_radius) + skin;
     const Vec3& len = box.lengths();
@@ -120,13 +126,16 @@ void HierarchicalGrid::build(const Particles& particles, const PeriodicBox& box,
             "skin) = {:.4g} m; use more particles or a smaller skin",
             len.x, len.y, len.z, 2.0 * max_reach));
     }
-    bin(particles, box, skin);
+    bin_levels(particles, box, skin);
+}
 
-    const auto n = static_cast<Index>(particles.size());
-    out.offsets.assign(n + 1, 0);
+void HierarchicalGrid::rows(const Particles& particles, const PeriodicBox& box, double skin,
+                            ParticleRange range, PairList& out) const {
+    out.offsets.assign(1, 0);
+    out.offsets.reserve(range.end - range.first + 1);
     out.neighbors.clear();
     out.image.clear();
-    for (Index i = 0; i < n; ++i) {
+    for (Index i = range.first; i < range.end; ++i) {
         const Vec3& ri = particles.position[i];
         const double radius_i = particles.radius[i];
         const auto own_level = static_cast<std::size_t>(level_of_[i]);
@@ -160,7 +169,7 @@ void HierarchicalGrid::build(const Particles& particles, const PeriodicBox& box,
                 }
             }
         }
-        out.offsets[i + 1] = static_cast<Index>(out.neighbors.size());
+        out.offsets.push_back(static_cast<Index>(out.neighbors.size()));
     }
 }
 

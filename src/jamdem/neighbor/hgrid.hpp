@@ -25,15 +25,21 @@ public:
         std::vector<Index> members;     // particle indices sorted by cell
     };
 
-    /// Fills `out` with all pairs closer than the skin. Throws InputError if the box is too
-    /// small for the minimum-image convention.
+    /// Fills `out` with all pairs closer than the skin: bin() then rows() of every particle.
     void build(const Particles& particles, const PeriodicBox& box, double skin, PairList& out);
+    /// Sorts the particles into the cells. Throws InputError if the box is too small for the
+    /// minimum-image convention.
+    void bin(const Particles& particles, const PeriodicBox& box, double skin);
+    /// The rows [first, end) of the list, after bin() (offsets from 0): threads may find
+    /// disjoint rows at once, and assemble_rows() joins them into the list build() gives.
+    void rows(const Particles& particles, const PeriodicBox& box, double skin,
+              ParticleRange range, PairList& out) const;
 
     const std::vector<Level>& levels() const { return levels_; }
 
 private:
     void assign_levels(const Particles& particles, double skin);
-    void bin(const Particles& particles, const PeriodicBox& box, double skin);
+    void bin_levels(const Particles& particles, const PeriodicBox& box, double skin);
 
     std::vector<Level> levels_;
     std::vector<int> level_of_;         // per particle

@@ -54,6 +54,18 @@ inline std::array<Vec3, 27> image_shifts(const PeriodicBox& box) {
     return shifts;
 }
 
+/// Appends to `out` the rows of the particles after its last row, found apart (`part`, its
+/// offsets counted from 0): rows found for consecutive ranges and appended in order make the
+/// list one pass over all of them gives.
+inline void append_rows(PairList& out, const PairList& part) {
+    const Index base = out.offsets.back();
+    for (std::size_t r = 1; r < part.offsets.size(); ++r) {
+        out.offsets.push_back(base + part.offsets[r]);
+    }
+    out.neighbors.insert(out.neighbors.end(), part.neighbors.begin(), part.neighbors.end());
+    out.image.insert(out.image.end(), part.image.begin(), part.image.end());
+}
+
 /// The pairs as sorted (min, max) index pairs, for comparisons in tests and checks.
 inline std::vector<std::pair<Index, Index>> sorted_pairs(const PairList& list) {
     std::vector<std::pair<Index, Index>> pairs;

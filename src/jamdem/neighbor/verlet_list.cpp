@@ -34,45 +34,87 @@ bool VerletList::Reference::gaps_exceed(const Particles& particles, const Period
 }
 
 void VerletList::rebuild(const Particles& particles, const PeriodicBox& box) {
-    grid_.build(particles, box, skin_, outer_);
-    outer_reference_.take(particles, box);
-    max_radius_ = largest_radius(particles);
-    ++rebuilds_;
-    refilter(particles, box);
+    update(ListUpdate::rebuild, particles, box);
 }
 
 bool VerletList::refresh(const Particles& particles, const PeriodicBox& box) {
-    if (inner_reference_.gaps_exceed(particles, box, inner_skin_, max_radius_, 0.0)) {
-        return true;
-    }
-    if (!outer_reference_.gaps_exceed(particles, box, skin_, max_radius_, inner_skin_)) {
-        return false;
-    }
-    refilter(particles, box);
+    const ListUpdate needed = update_needed(particles, box);
+    if (needed == ListUpdate::rebuild) return false;
+    if (needed == ListUpdate::refilter) update(needed, particles, box);
     return true;
 }
 
-void VerletList::refilter(const Particles& particles, const PeriodicBox& box) {
-    const auto n = static_cast<Index>(particles.size());
-    const std::array<Vec3, 27> shift = image_shifts(box);
-    inner_.offsets.assign(1, 0);
-    inner_.offsets.reserve(n + 1);
-    inner_.neighbors.clear();
-    inner_.image.clear();
-    for (Index i = 0; i < n; ++i) {
-        const Vec3 ri = particles.position[i];
-        for (Index k = outer_.offsets[i]; k < outer_.offsets[i + 1]; ++k) {
-            const Index j = outer_.neighbors[k];
-            const double reach = particles.radius[i] + particles.radius[j] + inner_skin_;
-            if (norm2(ri - particles.position[j] + shift[outer_.image[k]]) < reach * reach) {
-                inner_.neighbors.push_back(j);
-                inner_.image.push_back(outer_.image[k]);
-            }
-        }
-        inner_.offsets.push_back(static_cast<Index>(inner_.neighbors.size()));
+ListUpdate VerletList::update_needed(const Particles& particles, const PeriodicBox& box) const {
+    if (inner_reference_.gaps_exceed(particles, box, inner_skin_, max_radius_, 0.0)) {
+        return ListUpdate::none;
     }
+    if (outer_reference_.gaps_exceed(particles, box, skin_, max_radius_, inner_skin_)) {
+        return ListUpdate::refilter;
+    }
+    return ListUpdate::rebuild;
+}
+
+void VerletList::update(ListUpdate update, const Particles& particles, const PeriodicBox& box) {
+    begin_update(update, particles, box);
+    update_rows(update, particles, box, {0, static_cast<Index>(particles.size())}, own_rows_);
+    finish_update(update, std::span(&own_rows_, 1), particles, box);
+}
+
+void VerletList::begin_update(ListUpdate update, const Particles& particles,
+                              const PeriodicBox& box) {
+    if (update != ListUpdate::rebuild) return;
+    grid_.bin(particles, box, skin_);
+    max_radius_ = largest_radius(particles);
+}
+
+void VerletList::update_rows(ListUpdate update, const Particles& particles,
+                             const PeriodicBox& box, ParticleRange range, Rows& out) const {
+    if (update == ListUpdate::none) return;
+    if (update == ListUpdate::rebuild) {
+        grid_.rows(particles, box, skin_, range, out.outer);
+        filter_rows(particles, box, out.outer, range.first, range, out.inner);
+    } else {
+        filter_rows(particles, box, outer_, 0, range, out.inner);
+    }
+}
+
+void VerletList::finish_update(ListUpdate update, std::span<Rows> rows,
+                               const Particles& particles, const PeriodicBox& box) {
+    if (update == ListUpdate::none) return;
+    // The first range's storage becomes the list's (and the list's old storage that range's).
+    if (update == ListUpdate::rebuild) {
+        std::swap(outer_, rows.front().outer);
+        for (const Rows& r : rows.subspan(1)) append_rows(outer_, r.outer);
+        outer_reference_.take(particles, box);
+        ++rebuilds_;
+    }
+    std::swap(inner_, rows.front().inner);
+    for (const Rows& r : rows.subspan(1)) append_rows(inner_, r.inner);
     inner_reference_.take(particles, box);
     ++refilters_;
+}
+
+void VerletList::filter_rows(const Particles& particles, const PeriodicBox& box,
+                             const PairList& outer, Index outer_first, ParticleRange range,
+                             PairList& inner) const {
+    const std::array<Vec3, 27> shift = image_shifts(box);
+    inner.offsets.assign(1, 0);
+    inner.offsets.reserve(range.end - range.first + 1);
+    inner.neighbors.clear();
+    inner.image.clear();
+    for (Index i = range.first; i < range.end; ++i) {
+        const Vec3 ri = particles.position[i];
+        const Index row = i - outer_first;
+        for (Index k = outer.offsets[row]; k < outer.offsets[row + 1]; ++k) {
+            const Index j = outer.neighbors[k];
+            const double reach = particles.radius[i] + particles.radius[j] + inner_skin_;
+            if (norm2(ri - particles.position[j] + shift[outer.image[k]]) < reach * reach) {
+                inner.neighbors.push_back(j);
+                inner.image.push_back(outer.image[k]);
+            }
+        }
+        inner.offsets.push_back(static_cast<Index>(inner.neighbors.size()));
+    }
 }
 
 }  // namespace jamdem

@@ -15,6 +15,9 @@
 /// that), else the caller rebuilds. Guarantee: while refresh() returns true, every pair in
 /// contact is in pairs().
 /// Precondition: positions are wrapped for rebuild() and not re-wrapped until the next one.
+#include <cstdint>
+#include <span>
+
 #include "jamdem/neighbor/hgrid.hpp"
 
 namespace jamdem {
@@ -38,6 +41,13 @@ struct LargestDisplacements {
     }
 };
 
+/// What keeps a VerletList complete now.
+enum class ListUpdate : std::uint8_t {
+    none,      // the inner list still holds every pair that can touch
+    refilter,  // the inner list filtered again from the outer one
+    rebuild,   // both levels found again
+};
+
 class VerletList {
 public:
     /// skin [m] > 0.
@@ -48,6 +58,24 @@ public:
     /// Keeps pairs() complete, refiltering the inner list if needed. Returns false when only a
     /// rebuild() can: the caller must then call it before using pairs().
     [[nodiscard]] bool refresh(const Particles& particles, const PeriodicBox& box);
+
+    /// The update that keeps pairs() complete for the particles and box now.
+    ListUpdate update_needed(const Particles& particles, const PeriodicBox& box) const;
+    /// One thread's rows of an update shared out over threads.
+    struct Rows {
+        PairList outer;
+        PairList inner;
+    };
+    /// An update shared out over threads, the same lists as rebuild() or a refilter whatever
+    /// the split: begin_update() on one thread; update_rows() for consecutive ranges that cover
+    /// every particle, on any threads at once; finish_update() on one thread with their rows in
+    /// range order. begin_update() of a rebuild bins the grid and throws InputError for a box
+    /// too small for the list.
+    void begin_update(ListUpdate update, const Particles& particles, const PeriodicBox& box);
+    void update_rows(ListUpdate update, const Particles& particles, const PeriodicBox& box,
+                     ParticleRange range, Rows& out) const;
+    void finish_update(ListUpdate update, std::span<Rows> rows, const Particles& particles,
+                       const PeriodicBox& box);
 
     /// For a caller that visits every particle anyway (the fused MD step): the non-affine
     /// displacement² of particle i, now at `position`, since the inner list was filtered, and
@@ -91,7 +119,11 @@ private:
         bool gaps_exceed(const Particles& particles, const PeriodicBox& box, double skin,
                          double max_radius, double margin) const;
     };
-    void refilter(const Particles& particles, const PeriodicBox& box);
+    // The whole update on the calling thread.
+    void update(ListUpdate update, const Particles& particles, const PeriodicBox& box);
+    // The inner rows of `range` filtered from `outer`, whose first row is particle outer_first.
+    void filter_rows(const Particles& particles, const PeriodicBox& box, const PairList& outer,
+                     Index outer_first, ParticleRange range, PairList& inner) const;
 
     double skin_;
     double inner_skin_;
@@ -101,6 +133,7 @@ private:
     Reference outer_reference_;
     Reference inner_reference_;
     double max_radius_ = 0.0;
+    Rows own_rows_;  // for update()
     std::size_t rebuilds_ = 0;
     std::size_t refilters_ = 0;
 };
