@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <span>
 #include <string>
 
 #include "jamdem/core/rng.hpp"
@@ -222,14 +223,17 @@ TEST(VerletList, UpdateSharedOutOverRangesGivesTheOneThreadListsExactly) {
         {0, n}, {0, n / 2, n}, {0, 1, n / 3, n}, {0, 100, 100, 700, 701, 1500, 1999, n}};
     for (const std::vector<Index>& cuts : splits) {
         const std::string what = std::to_string(cuts.size() - 1) + " ranges";
+        // The first range into the lists themselves, each later one into its own rows.
         std::vector<VerletList::Rows> rows(cuts.size() - 1);
+        auto apart = [&](std::size_t r) { return r == 0 ? nullptr : &rows[r]; };
+        const std::span<const VerletList::Rows> later(rows.data() + 1, rows.size() - 1);
         VerletList split(skin);
         split.begin_update(ListUpdate::rebuild, s.particles, s.box);
         for (std::size_t r = 0; r + 1 < cuts.size(); ++r) {
             split.update_rows(ListUpdate::rebuild, s.particles, s.box, {cuts[r], cuts[r + 1]},
-                              rows[r]);
+                              apart(r));
         }
-        split.finish_update(ListUpdate::rebuild, rows, s.particles, s.box);
+        split.finish_update(ListUpdate::rebuild, later, s.particles, s.box);
         expect_same_list(split.outer_pairs(), whole.outer_pairs(), what + ", rebuild, outer");
         expect_same_list(split.pairs(), whole.pairs(), what + ", rebuild, inner");
         EXPECT_EQ(split.rebuild_count(), 1u);
@@ -237,9 +241,10 @@ TEST(VerletList, UpdateSharedOutOverRangesGivesTheOneThreadListsExactly) {
         ASSERT_EQ(split.update_needed(moved, s.box), ListUpdate::refilter);
         split.begin_update(ListUpdate::refilter, moved, s.box);
         for (std::size_t r = 0; r + 1 < cuts.size(); ++r) {
-            split.update_rows(ListUpdate::refilter, moved, s.box, {cuts[r], cuts[r + 1]}, rows[r]);
+            split.update_rows(ListUpdate::refilter, moved, s.box, {cuts[r], cuts[r + 1]},
+                              apart(r));
         }
-        split.finish_update(ListUpdate::refilter, rows, moved, s.box);
+        split.finish_update(ListUpdate::refilter, later, moved, s.box);
         expect_same_list(split.pairs(), refiltered.pairs(), what + ", refilter");
         EXPECT_EQ(split.update_needed(moved, s.box), ListUpdate::none) << what;
     }

@@ -14,7 +14,7 @@ ParticleTeam::ParticleTeam(Particles particles, PeriodicBox box, double skin, in
       team_(threads),
       exchange_(exchange),
       moved_(static_cast<std::size_t>(threads)),
-      list_rows_(static_cast<std::size_t>(threads)) {
+      list_rows_(static_cast<std::size_t>(threads) - 1) {
     rebuild_neighbors();
 }
 
@@ -50,8 +50,9 @@ void ParticleTeam::update_list(int thread, ListUpdate update) {
     const auto t = static_cast<std::uint64_t>(thread);
     const ParticleRange rows{static_cast<Index>(n * t / threads),
                              static_cast<Index>(n * (t + 1) / threads)};
-    neighbors_.update_rows(update, particles_, box_, rows,
-                           list_rows_[static_cast<std::size_t>(thread)]);
+    VerletList::Rows* const apart =
+        thread == 0 ? nullptr : &list_rows_[static_cast<std::size_t>(thread) - 1];
+    neighbors_.update_rows(update, particles_, box_, rows, apart);
     team_.barrier();
     if (thread == 0) {
         try {

@@ -126,7 +126,7 @@ private:
     bool copies_ahead_ = false;     // the shared arrays lack the copies' last pass
     std::vector<LargestDisplacements> moved_;  // per thread, for check_list()
     ListUpdate list_update_ = ListUpdate::none;  // check_list()'s, decided by thread 0
-    std::vector<VerletList::Rows> list_rows_;    // per thread: its rows of a list update
+    std::vector<VerletList::Rows> list_rows_;    // per thread but 0: its rows of a list update
     SpatialOrder sorted_;  // a rebuild's spatial order, from its start to its slabs
     std::exception_ptr failure_;                // of a rebuild inside the team
     std::uint64_t passes_on_copies_ = 0;

@@ -56,8 +56,8 @@ ListUpdate VerletList::update_needed(const Particles& particles, const PeriodicB
 
 void VerletList::update(ListUpdate update, const Particles& particles, const PeriodicBox& box) {
     begin_update(update, particles, box);
-    update_rows(update, particles, box, {0, static_cast<Index>(particles.size())}, own_rows_);
-    finish_update(update, std::span(&own_rows_, 1), particles, box);
+    update_rows(update, particles, box, {0, static_cast<Index>(particles.size())}, nullptr);
+    finish_update(update, {}, particles, box);
 }
 
 void VerletList::begin_update(ListUpdate update, const Particles& particles,
@@ -68,28 +68,30 @@ void VerletList::begin_update(ListUpdate update, const Particles& particles,
 }
 
 void VerletList::update_rows(ListUpdate update, const Particles& particles,
-                             const PeriodicBox& box, ParticleRange range, Rows& out) const {
+                             const PeriodicBox& box, ParticleRange range, Rows* apart) {
     if (update == ListUpdate::none) return;
+    // The first range goes into the lists themselves, in place: with one thread an update
+    // needs no memory beyond the lists'. No other range reads what it overwrites: a rebuild's
+    // later ranges filter their own outer rows, a refilter reads the outer list only.
+    PairList& outer = apart != nullptr ? apart->outer : outer_;
+    PairList& inner = apart != nullptr ? apart->inner : inner_;
     if (update == ListUpdate::rebuild) {
-        grid_.rows(particles, box, skin_, range, out.outer);
-        filter_rows(particles, box, out.outer, range.first, range, out.inner);
+        grid_.rows(particles, box, skin_, range, outer);
+        filter_rows(particles, box, outer, range.first, range, inner);
     } else {
-        filter_rows(particles, box, outer_, 0, range, out.inner);
+        filter_rows(particles, box, outer_, 0, range, inner);
     }
 }
 
-void VerletList::finish_update(ListUpdate update, std::span<Rows> rows,
+void VerletList::finish_update(ListUpdate update, std::span<const Rows> later,
                                const Particles& particles, const PeriodicBox& box) {
     if (update == ListUpdate::none) return;
-    // The first range's storage becomes the list's (and the list's old storage that range's).
     if (update == ListUpdate::rebuild) {
-        std::swap(outer_, rows.front().outer);
-        for (const Rows& r : rows.subspan(1)) append_rows(outer_, r.outer);
+        for (const Rows& r : later) append_rows(outer_, r.outer);
         outer_reference_.take(particles, box);
         ++rebuilds_;
     }
-    std::swap(inner_, rows.front().inner);
-    for (const Rows& r : rows.subspan(1)) append_rows(inner_, r.inner);
+    for (const Rows& r : later) append_rows(inner_, r.inner);
     inner_reference_.take(particles, box);
     ++refilters_;
 }

@@ -61,21 +61,22 @@ public:
 
     /// The update that keeps pairs() complete for the particles and box now.
     ListUpdate update_needed(const Particles& particles, const PeriodicBox& box) const;
-    /// One thread's rows of an update shared out over threads.
+    /// The rows of an update found apart, for a range of particles after the first.
     struct Rows {
         PairList outer;
         PairList inner;
     };
     /// An update shared out over threads, the same lists as rebuild() or a refilter whatever
     /// the split: begin_update() on one thread; update_rows() for consecutive ranges that cover
-    /// every particle, on any threads at once; finish_update() on one thread with their rows in
-    /// range order. begin_update() of a rebuild bins the grid and throws InputError for a box
-    /// too small for the list.
+    /// every particle, on any threads at once, the first range (from particle 0) written into
+    /// the list itself (`apart` null), each later one into its own Rows; finish_update() on one
+    /// thread with those Rows in range order. begin_update() of a rebuild bins the grid and
+    /// throws InputError for a box too small for the list.
     void begin_update(ListUpdate update, const Particles& particles, const PeriodicBox& box);
     void update_rows(ListUpdate update, const Particles& particles, const PeriodicBox& box,
-                     ParticleRange range, Rows& out) const;
-    void finish_update(ListUpdate update, std::span<Rows> rows, const Particles& particles,
-                       const PeriodicBox& box);
+                     ParticleRange range, Rows* apart);
+    void finish_update(ListUpdate update, std::span<const Rows> later,
+                       const Particles& particles, const PeriodicBox& box);
 
     /// For a caller that visits every particle anyway (the fused MD step): the non-affine
     /// displacement² of particle i, now at `position`, since the inner list was filtered, and
@@ -133,7 +134,6 @@ private:
     Reference outer_reference_;
     Reference inner_reference_;
     double max_radius_ = 0.0;
-    Rows own_rows_;  // for update()
     std::size_t rebuilds_ = 0;
     std::size_t refilters_ = 0;
 };
