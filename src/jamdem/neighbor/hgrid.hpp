@@ -31,7 +31,8 @@ public:
     /// minimum-image convention.
     void bin(const Particles& particles, const PeriodicBox& box, double skin);
     /// The rows [first, end) of the list, after bin() (offsets from 0): threads may find
-    /// disjoint rows at once, and assemble_rows() joins them into the list build() gives.
+    /// disjoint rows at once, and append_rows() (neighbor/pair_list.hpp) joins them in order
+    /// into the list build() gives.
     void rows(const Particles& particles, const PeriodicBox& box, double skin,
               ParticleRange range, PairList& out) const;
 
