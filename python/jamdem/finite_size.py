@@ -18,10 +18,20 @@ that the N = 6000 preset's points add the N_L they have there. Written to --out
   points or two distinct N_L);
 - finite_size.png and .pdf: φ_J against 1/√N_L with the fits, and the jump against N_L.
 
+With --branches RUN_DIR ... (run directories: a summary.json and a states.csv each, such as a
+sweep's points/* or the refined branches of results/refinement/) also
+
+- finite_size_collapse.csv: per branch the collapse of n_S (`collapse`: the fall of n_S around
+  the largest single-interval drop, its height, place and width beside the spacing of the
+  states there), the measure of whether the small spheres leave by a step or over a width of
+  their own.
+
 Exit codes: 0 written, 2 a directory without complete points or bad arguments.
 """
 
 import argparse
+import csv
+import json
 import math
 import os
 import sys
@@ -42,6 +52,8 @@ TABLE_COLUMNS = [
     "second_transition_count", "phi_jc_mean", "phi_jc_std", "n_large_mean", "n_small_mean",
     "n_small_star_mean", "jump_mean", "jump_std",
 ]
+COLLAPSE_COLUMNS = ["size_ratio", "x_small", "large", "particles", "seed", "delta_phi",
+                    "phi", "width", "top", "bottom", "largest_drop", "directory"]
 FIT_COLUMNS = ["size_ratio", "x_small", "points", "large_min", "large_max", "phi_inf",
                "phi_inf_stderr", "a", "a_stderr"]
 
@@ -122,6 +134,72 @@ def fits(rows):
     return out
 
 
+def collapse(phi, n_small, window=0.01):
+    """The fall of n_S along a decompression branch (φ in branch order, decreasing) around its
+    largest drop between neighbouring states: top and bottom are the largest n_S within
+    `window` above that drop and the smallest within `window` below it, and width = delta_phi
+    (top − bottom) / largest_drop, the width of a linear fall of the same height at the
+    steepest slope found. A step gives the spacing of the states, delta_phi (the fall is as
+    steep as the branch can show); a logistic fall whose 10-90 % width is w gives 0.91 w once
+    delta_phi ≤ w/5, more on a coarser branch. None for fewer than two states or a branch on
+    which n_S never falls."""
+    phi = [float(x) for x in phi]
+    n = [float(x) for x in n_small]
+    if len(phi) < 2:
+        return None
+    k = max(range(len(phi) - 1), key=lambda i: n[i] - n[i + 1])
+    drop = n[k] - n[k + 1]
+    if drop <= 0.0:
+        return None
+    top = max(n[i] for i in range(len(phi)) if phi[k] <= phi[i] <= phi[k] + window)
+    bottom = min(n[i] for i in range(len(phi)) if phi[k + 1] - window <= phi[i] <= phi[k + 1])
+    delta_phi = phi[k] - phi[k + 1]
+    return {"delta_phi": delta_phi, "phi": 0.5 * (phi[k] + phi[k + 1]),
+            "width": delta_phi * (top - bottom) / drop, "top": top, "bottom": bottom,
+            "largest_drop": drop}
+
+
+def read_branch(directory):
+    """One run directory's system (from summary.json) and its states' φ and n_S, in branch
+    order (states.csv)."""
+    summary_path = os.path.join(directory, "summary.json")
+    states_path = os.path.join(directory, "states.csv")
+    try:
+        with open(summary_path, encoding="utf-8") as f:
+            s = json.load(f)
+        system = s["system"]
+        row = {"size_ratio": float(system["size_ratio"]),
+               "x_small": float(system["x_small_requested"]),
+               "large": int(system["large_particles"]),
+               "particles": int(system["large_particles"]) + int(system["small_particles"]),
+               "seed": int(s["seed"]), "directory": directory}
+    except (OSError, ValueError) as e:
+        raise InputError(f"{summary_path}: cannot read ({e})")
+    except (KeyError, TypeError) as e:
+        raise InputError(f"{summary_path}: lacks or mistypes {e}")
+    try:
+        with open(states_path, encoding="utf-8", newline="") as f:
+            states = list(csv.DictReader(f))
+        phi = [float(r["phi"]) for r in states]
+        n_small = [float(r["n_small"]) for r in states]
+    except OSError as e:
+        raise InputError(f"{states_path}: cannot read ({e})")
+    except (KeyError, TypeError, ValueError) as e:
+        raise InputError(f"{states_path}: lacks or mistypes {e}")
+    return row, phi, n_small
+
+
+def collapses(directories):
+    """One row of COLLAPSE_COLUMNS per run directory whose n_S falls somewhere."""
+    out = []
+    for d in directories:
+        row, phi, n_small = read_branch(d)
+        c = collapse(phi, n_small)
+        if c is not None:
+            out.append({**row, **c})
+    return out
+
+
 def figure(table_rows, fit_rows, out_dir, written):
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
     keys = sorted({(r["size_ratio"], r["x_small"]) for r in table_rows})
@@ -171,20 +249,27 @@ def main(argv=None):
     ap.add_argument("directories", metavar="DIR", nargs="+")
     ap.add_argument("--also", metavar="DIR", nargs="+", default=[],
                     help="directories whose points join at the DIRs' (size ratio, X_S) only")
+    ap.add_argument("--branches", metavar="RUN_DIR", nargs="+", default=[],
+                    help="run directories whose collapse of n_S is measured "
+                    "(finite_size_collapse.csv)")
     ap.add_argument("--out", metavar="DIR", default=os.path.join("results", "finite_size"),
                     help="output directory (default results/finite_size)")
     args = ap.parse_args(argv)
     try:
         rows = joined_points([read_points(d) for d in args.directories],
                              [read_points(d) for d in args.also])
+        collapse_rows = collapses(args.branches)
     except InputError as e:
         print(f"{PROG}: error: {e}", file=sys.stderr)
         return 2
     table_rows, fit_rows = table(rows), fits(rows)
     os.makedirs(args.out, exist_ok=True)
     written = []
-    for name, columns, data in (("finite_size_table.csv", TABLE_COLUMNS, table_rows),
-                                ("finite_size_fits.csv", FIT_COLUMNS, fit_rows)):
+    tables = [("finite_size_table.csv", TABLE_COLUMNS, table_rows),
+              ("finite_size_fits.csv", FIT_COLUMNS, fit_rows)]
+    if args.branches:
+        tables.append(("finite_size_collapse.csv", COLLAPSE_COLUMNS, collapse_rows))
+    for name, columns, data in tables:
         path = os.path.join(args.out, name)
         write_csv(path, columns, data)
         written.append(path)

@@ -21,7 +21,7 @@ sys.path.insert(0, os.path.join(ROOT, "python"))
 
 import finite_size  # noqa: E402,F401 (puts the built package on the path)
 from jamdem.finite_size import (  # noqa: E402
-    fit_inverse_sqrt, fits, joined_points, read_points, table)
+    collapse, fit_inverse_sqrt, fits, joined_points, read_points, table)
 
 PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 
@@ -70,6 +70,109 @@ class FitTest(unittest.TestCase):
     def test_one_size_or_two_points_give_no_fit(self):
         self.assertTrue(all(math.isnan(v) for v in fit_inverse_sqrt([75, 75, 75], [0.7] * 3)))
         self.assertTrue(all(math.isnan(v) for v in fit_inverse_sqrt([75, 300], [0.7, 0.71])))
+
+
+def branch(delta_phi, fall, phi_max=0.84, phi_min=0.80):
+    """States from phi_max down to phi_min, in branch order, with n_S = fall(φ)."""
+    count = int(round((phi_max - phi_min) / delta_phi))
+    phi = [phi_max - k * delta_phi for k in range(count + 1)]
+    return phi, [fall(p) for p in phi]
+
+
+def logistic(width, centre=0.818, top=0.92, bottom=0.01):
+    """n_S rising with φ from bottom to top, 10-90 % of the rise within `width`."""
+    scale = width / (2.0 * math.log(9.0))
+    return lambda p: bottom + (top - bottom) / (1.0 + math.exp(-(p - centre) / scale))
+
+
+def write_branch(directory, large, seed, phi, n_small):
+    os.makedirs(directory)
+    with open(os.path.join(directory, "summary.json"), "w", encoding="utf-8") as f:
+        json.dump({"complete": True, "seed": seed,
+                   "system": {"size_ratio": 0.15, "x_small_requested": 0.2,
+                              "large_particles": large, "small_particles": 74 * large}}, f)
+    with open(os.path.join(directory, "states.csv"), "w", encoding="utf-8") as f:
+        f.write("index,phi,n_large,n_small\n")
+        for i, (p, n) in enumerate(zip(phi, n_small)):
+            f.write(f"{i},{p!r},1,{n!r}\n")
+
+
+class CollapseTest(unittest.TestCase):
+    def test_a_step_is_narrower_than_the_spacing_of_the_states(self):
+        for dphi in (0.002, 0.0005):
+            phi, n = branch(dphi, lambda p: 0.92 if p > 0.8181 else 0.01)
+            c = collapse(phi, n)
+            self.assertAlmostEqual(c["width"], dphi, places=12)
+            self.assertAlmostEqual(c["largest_drop"], 0.91)
+            self.assertAlmostEqual(c["delta_phi"], dphi, places=12)
+            self.assertLess(abs(c["phi"] - 0.8181), 0.5 * dphi)
+
+    def test_a_smooth_fall_gives_its_own_width_once_resolved(self):
+        w = 0.004
+        expected = 2.0 * w / math.log(9.0)  # four logistic scales: 0.91 w
+        resolved = []
+        for dphi in (w / 5, w / 10):
+            c = collapse(*branch(dphi, logistic(w)))
+            self.assertAlmostEqual(c["width"], expected, delta=0.03 * w)
+            self.assertLess(abs(c["phi"] - 0.818), dphi)
+            resolved.append(c["width"])
+        coarse = collapse(*branch(0.002, logistic(w)))  # Δφ = w/2: no steeper than a step
+        self.assertGreater(coarse["width"], max(resolved))
+        self.assertGreaterEqual(coarse["width"], 0.002)
+
+    def test_binomial_noise_at_the_number_of_small_spheres_keeps_the_width(self):
+        rng = random.Random(5)
+        small, w = 22222, 0.004
+        smooth = logistic(w)
+        widths = []
+        for _ in range(20):
+            def noisy(p):
+                q = smooth(p)
+                return q + rng.gauss(0.0, math.sqrt(q * (1.0 - q) / small))
+            widths.append(collapse(*branch(w / 5, noisy))["width"])
+        self.assertAlmostEqual(sum(widths) / len(widths), 2.0 * w / math.log(9.0),
+                               delta=0.05 * w)
+        steps = []
+        for _ in range(20):
+            phi, n = branch(0.0005, lambda p: 0.92 if p > 0.8181 else 0.01)
+            n = [q + rng.gauss(0.0, math.sqrt(q * (1.0 - q) / small)) for q in n]
+            steps.append(collapse(phi, n)["width"])
+        self.assertLess(max(steps), 0.0005 * 1.02)
+
+    def test_a_branch_on_which_n_s_never_falls_has_none(self):
+        self.assertIsNone(collapse([0.82, 0.81], [0.1, 0.2]))
+        self.assertIsNone(collapse([0.82], [0.5]))
+
+    def test_the_command_writes_one_row_per_branch(self):
+        tmp = tempfile.mkdtemp(prefix="finite_size_collapse_")
+        self.addCleanup(shutil.rmtree, tmp, True)
+        sweep = os.path.join(tmp, "nl")
+        write_point(sweep, 0.15, 0.2, 75, 1, 0.79, 0.8, second=True)
+        write_point(sweep, 0.15, 0.2, 300, 1, 0.80, 0.5)
+        runs = []
+        for large, w in ((80, 0.0), (300, 0.004)):
+            fall = (lambda p: 0.92 if p > 0.8181 else 0.01) if w == 0.0 else logistic(w)
+            runs.append(os.path.join(tmp, f"nl{large}"))
+            write_branch(runs[-1], large, 1, *branch(0.0005, fall))
+        out = os.path.join(tmp, "out")
+        r = subprocess.run([PYTHON, SCRIPT, sweep, "--branches", *runs, "--out", out],
+                           capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        path = os.path.join(out, "finite_size_collapse.csv")
+        self.assertIn(path, r.stdout.splitlines())
+        with open(path, encoding="utf-8") as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual([int(x["large"]) for x in rows], [80, 300])
+        self.assertAlmostEqual(float(rows[0]["width"]), 0.0005, delta=1e-9)
+        self.assertAlmostEqual(float(rows[1]["width"]), 2.0 * 0.004 / math.log(9.0),
+                               delta=0.0002)
+        bad = subprocess.run([PYTHON, SCRIPT, sweep, "--branches", os.path.join(tmp, "none"),
+                              "--out", os.path.join(tmp, "o2")],
+                             capture_output=True, text=True, timeout=300)
+        self.assertEqual(bad.returncode, 2)
+        self.assertEqual(len(bad.stderr.strip().splitlines()), 1, bad.stderr)
+        self.assertIn("summary.json", bad.stderr)
+        self.assertFalse(os.path.exists(os.path.join(tmp, "o2")))
 
 
 class TableTest(unittest.TestCase):
