@@ -93,7 +93,7 @@ EXEMPT = {
         "a clang build and 6 minutes of fuzzing (label fuzz, not in the default suite)",
     "ctest --preset fuzz": "the fuzz label: 60 s a target, in the fuzz build",
     "jamdem run configs/large_packing.toml":
-        "the named case of 10⁶ spheres: an hour on two cores (docs/performance.md)",
+        "the named case of 10⁶ spheres: 41 min on two cores (docs/performance.md)",
     "jamdem sweep configs/paper_sweep.toml --tables-only":
         "rewrites results/paper's tables; cli.committed_results runs it on a copy of the "
         "committed points and compares with the committed tables",
