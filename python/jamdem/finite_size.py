@@ -43,7 +43,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .points import InputError, key as _key, read_points, write_csv  # noqa: E402,F401
+from .points import (  # noqa: E402,F401
+    InputError, identity, key as _key, read_points, write_csv)
 
 PROG = "finite_size"
 
@@ -167,15 +168,11 @@ def read_branch(directory):
     try:
         with open(summary_path, encoding="utf-8") as f:
             s = json.load(f)
-        system = s["system"]
-        row = {"size_ratio": float(system["size_ratio"]),
-               "x_small": float(system["x_small_requested"]),
-               "large": int(system["large_particles"]),
-               "particles": int(system["large_particles"]) + int(system["small_particles"]),
-               "seed": int(s["seed"]), "directory": directory}
     except (OSError, ValueError) as e:
         raise InputError(f"{summary_path}: cannot read ({e})")
-    except (KeyError, TypeError) as e:
+    try:
+        row = {**identity(s), "directory": directory}
+    except (KeyError, TypeError, ValueError) as e:
         raise InputError(f"{summary_path}: lacks or mistypes {e}")
     try:
         with open(states_path, encoding="utf-8", newline="") as f:

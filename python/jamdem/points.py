@@ -28,18 +28,14 @@ def read_points(directory):
         if not s.get("complete", False):
             continue
         try:
-            system, jam = s["system"], s["jamming"]
+            jam = s["jamming"]
             # Only a branch that jams and unjams within its states locates φ_J; steepest_rise
             # is there only where the branch had a candidate for a second transition.
             found = jam["status"] == "found"
             rise = jam.get("steepest_rise")
             second = bool(jam["second_transition"])
             rows.append({
-                "size_ratio": float(system["size_ratio"]),
-                "x_small": float(system["x_small_requested"]),
-                "large": int(system["large_particles"]),
-                "particles": int(system["large_particles"]) + int(system["small_particles"]),
-                "seed": int(s["seed"]),
+                **identity(s),
                 "status": str(jam["status"]),
                 "phi_j": float(jam["phi_j"]) if found else math.nan,
                 "second_transition": second,
@@ -54,6 +50,17 @@ def read_points(directory):
     if not rows:
         raise InputError(f"{directory}: no complete point (points/*/summary.json)")
     return rows
+
+
+def identity(summary):
+    """A run's place in a study, from its summary.json: δ, requested X_S, N_L, N and seed.
+    Raises KeyError, TypeError or ValueError where the summary lacks or mistypes them."""
+    system = summary["system"]
+    return {"size_ratio": float(system["size_ratio"]),
+            "x_small": float(system["x_small_requested"]),
+            "large": int(system["large_particles"]),
+            "particles": int(system["large_particles"]) + int(system["small_particles"]),
+            "seed": int(summary["seed"])}
 
 
 def key(row):
