@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # The committed results are complete for the sweep files that made them: every finished point
-# of results/paper (and its onset sweep) and of results/finite_size/nl<N_L> (the finite-size
-# sweep with system.large_particles = N_L) is read back by `jamdem sweep` of its config file
-# without computing anything, whatever changed in the code since (the config's printer, keys
-# added with their defaults); committed tables (points.csv, summary.csv, furnas.csv) are
-# those `jamdem sweep --tables-only` writes from the committed points. Usage:
+# of results/paper (its onset sweep, and the preset at φ_max = 0.94) and of
+# results/finite_size/nl<N_L> (the finite-size sweep with system.large_particles = N_L) is read
+# back by `jamdem sweep` of its config file without computing anything, whatever changed in the
+# code since (the config's printer, keys added with their defaults); committed tables
+# (points.csv, summary.csv, furnas.csv) are those `jamdem sweep --tables-only` writes from the
+# committed points. Usage:
 # committed_results_test.sh JAMDEM REPO_ROOT
 source "$(dirname "$0")/common.sh" "$1"
 repo=$2
 checked=0
-sweeps=("results/paper configs/paper_sweep.toml" "results/paper/onset configs/paper_onset_sweep.toml")
+sweeps=("results/paper configs/paper_sweep.toml" "results/paper/onset configs/paper_onset_sweep.toml"
+        "results/paper/phi_max_0.94 configs/paper_sweep.toml --set protocol.phi_max=0.94")
 for dir in "$repo"/results/finite_size/nl*/; do
     [ -d "$dir" ] || continue
     large=$(basename "$dir" | sed 's/^nl//')
