@@ -60,9 +60,9 @@ RUNS = {
         "/usr/bin/python3 python/plot_sweep.py synthetic",
     # docs/results.md (on the committed points, read only)
     "/usr/bin/python3 python/finite_size.py results/finite_size/nl75 results/finite_size/nl300 "
-    "--also results/paper": "{} --out finite_size",
+    "results/finite_size/nl1200 --also results/paper": "{} --out finite_size",
     "/usr/bin/python3 python/finite_size.py results/finite_size/nl75 results/finite_size/nl300 "
-    "--also results/paper --branches results/paper/points/d0.15_x0.2_s? "
+    "results/finite_size/nl1200 --also results/paper --branches results/paper/points/d0.15_x0.2_s? "
     "results/refinement/d0.15_x0.2_s?_dphi0.0005 results/finite_size/nl300/points/d0.15_x0.2_s? "
     "results/refinement/nl300_d0.15_x0.2_s1_dphi0.0005":
         "{} --out finite_size_collapse",
