@@ -64,7 +64,7 @@ RUNS = {
     "/usr/bin/python3 python/finite_size.py results/finite_size/nl75 results/finite_size/nl300 "
     "results/finite_size/nl1200 --also results/paper --branches results/paper/points/d0.15_x0.2_s? "
     "results/refinement/d0.15_x0.2_s?_dphi0.0005 results/finite_size/nl300/points/d0.15_x0.2_s? "
-    "results/refinement/nl300_d0.15_x0.2_s1_dphi0.0005":
+    "results/refinement/nl300_d0.15_x0.2_s?_dphi0.0005":
         "{} --out finite_size_collapse",
     # docs/analysis.md
     "jamdem furnas": "{}",
