@@ -5,20 +5,24 @@
 # back by `jamdem sweep` of its config file without computing anything, whatever changed in the
 # code since (the config's printer, keys added with their defaults); committed tables
 # (points.csv, summary.csv, furnas.csv) are those `jamdem sweep --tables-only` writes from the
-# committed points. Usage:
+# committed points. The onset sweep is complete: `jamdem sweep` of its whole
+# config computes nothing on a fresh checkout. Usage:
 # committed_results_test.sh JAMDEM REPO_ROOT
 source "$(dirname "$0")/common.sh" "$1"
 repo=$2
 checked=0
-sweeps=("results/paper configs/paper_sweep.toml" "results/paper/onset configs/paper_onset_sweep.toml"
-        "results/paper/phi_max_0.94 configs/paper_sweep.toml --set protocol.phi_max=0.94")
+# "whole": the committed points are the whole sweep; "points": a part of it, read back point by point.
+sweeps=("points results/paper configs/paper_sweep.toml" "whole results/paper/onset configs/paper_onset_sweep.toml"
+        "points results/paper/phi_max_0.94 configs/paper_sweep.toml --set protocol.phi_max=0.94")
 for dir in "$repo"/results/finite_size/nl*/; do
     [ -d "$dir" ] || continue
     large=$(basename "$dir" | sed 's/^nl//')
-    sweeps+=("results/finite_size/nl$large configs/finite_size_sweep.toml --set system.large_particles=$large")
+    sweeps+=("points results/finite_size/nl$large configs/finite_size_sweep.toml --set system.large_particles=$large")
 done
 for entry in "${sweeps[@]}"; do
     set -- $entry
+    mode=$1
+    shift
     tree=$repo/$1 config=$repo/$2
     extra=("${@:3}")
     [ -d "$tree/points" ] || continue
@@ -26,7 +30,17 @@ for entry in "${sweeps[@]}"; do
     mkdir -p "$copy"
     cp -r "$tree/points" "$copy/"
     touch "$work/before"
+    if [ "$mode" = whole ]; then
+        # A missing point would be computed (and found below); the limit keeps that short.
+        out=$(timeout 300 "$jamdem" sweep "$config" -o "$copy" "${extra[@]}" 2>&1) \
+            || fail "$1: the whole sweep failed or computed for minutes: $(echo "$out" | tail -n 2)"
+        total=$(echo "$out" | sed -n 's|^points \([0-9]*\)/\([0-9]*\) done.*|\1 \2|p' | tail -n 1)
+        read -r done all <<<"$total"
+        [ -n "$all" ] && [ "$done" = "$all" ] || fail "$1: the sweep did not finish its points: $total"
+        checked=$((checked + all))
+    fi
     for summary in "$copy"/points/*/summary.json; do
+        [ "$mode" = points ] || break
         [ -e "$summary" ] || continue
         point=$(/usr/bin/python3 -c 'import json, sys
 j = json.load(open(sys.argv[1]))
@@ -38,8 +52,8 @@ print(j["system"]["size_ratio"], j["system"]["x_small_requested"], j["seed"])' "
         checked=$((checked + 1))
     done
     changed=$(find "$copy/points" -newer "$work/before" -type f ! -name jamdem.lock | head -3)
-    [ -z "$changed" ] && echo "ok: $1: every finished point reads back complete" \
-        || fail "$1: points were computed again: $changed"
+    [ -z "$changed" ] && echo "ok: $1: every committed point reads back complete ($mode)" \
+        || fail "$1: points were computed: $changed"
     # Committed tables are those of the committed points (`jamdem sweep --tables-only`).
     [ -e "$tree/points.csv" ] || continue
     "$jamdem" sweep -q "$config" -o "$copy" "${extra[@]}" --tables-only >/dev/null \
