@@ -16,9 +16,12 @@ Definitions (docs/analysis.md, "Across a sweep: the lines of the diagram"):
   point is undecided);
 - X_S*: a parabola fitted by least squares to every seed's φ_J at the X_S of the highest seed
   mean and the two grid points either side of it (0 < X_S < 1); its vertex, with half the
-  16–84 % range of the vertex over kBootstrap resamplings of the seeds at each X_S (a fixed
-  random seed per δ: the same points give the same numbers), and the fraction of resamplings
-  whose parabola has a maximum. "Flat" when the curvature is not negative by two of its
+  16–84 % range of the vertex over kBootstrap resamplings (a fixed random seed per δ: the same
+  points give the same numbers), and the fraction of resamplings whose parabola has a maximum
+  inside the window. A resampling draws the seeds at each X_S with replacement and shifts
+  them by one uniform draw within ± their φ_J resolution h (every branch's states lie on one
+  grid, so a φ_J is known only to the interval it lies in): seeds that agree to the last state
+  do not make the vertex exact. "Flat" when the curvature is not negative by two of its
   standard errors (from the residuals) or the vertex lies outside the fitted X_S; nan (not
   flat) when an X_S of the window has fewer than two seeds.
 
@@ -72,24 +75,30 @@ def parabola(xs, ys):
 
 def maximum_position(by_x_small, rng):
     """(X_S*, its bootstrap error, the fraction of resamplings with a maximum, flat) from
-    {X_S: [φ_J of each seed]}; nan and not flat with fewer than three X_S in the window or one
-    with fewer than two seeds."""
+    {X_S: [(φ_J, its resolution) of each seed]}; nan and not flat with fewer than three X_S in
+    the window or one with fewer than two seeds."""
     grid = sorted(by_x_small)
-    means = [float(np.mean(by_x_small[x])) for x in grid]
+    means = [float(np.mean([phi for phi, _ in by_x_small[x]])) for x in grid]
     top = int(np.argmax(means))
     window = grid[max(0, top - kWindow):top + kWindow + 1]
     if len(window) < 3 or min(len(by_x_small[x]) for x in window) < 2:
         return math.nan, math.nan, math.nan, False
     xs = [x for x in window for _ in by_x_small[x]]
-    a, b, a_err = parabola(xs, [y for x in window for y in by_x_small[x]])
+    a, b, a_err = parabola(xs, [phi for x in window for phi, _ in by_x_small[x]])
     star = -b / (2.0 * a) if a < 0.0 else math.nan
     if not (a < -2.0 * a_err and window[0] <= star <= window[-1]):
         return math.nan, math.nan, math.nan, True
     vertices = []
     for _ in range(kBootstrap):
-        ys = [y for x in window for y in rng.choice(by_x_small[x], size=len(by_x_small[x]))]
+        ys = []
+        for x in window:
+            seeds = by_x_small[x]
+            # The states of every seed's branch lie on one grid: a common shift within ± h.
+            shift = rng.uniform(-1.0, 1.0)
+            ys += [seeds[i][0] + shift * seeds[i][1]
+                   for i in rng.integers(len(seeds), size=len(seeds))]
         ra, rb, _ = parabola(xs, ys)
-        if ra < 0.0:
+        if ra < 0.0 and window[0] <= -rb / (2.0 * ra) <= window[-1]:
             vertices.append(-rb / (2.0 * ra))
     if not vertices:
         return star, math.nan, 0.0, False
@@ -128,13 +137,15 @@ def lines(rows):
         # X_S = 0 and 1 are one species: the maximum is sought between them, over the seeds
         # whose branch located φ_J.
         mixed = {x: v for x in grid if 0.0 < x < 1.0
-                 for v in [[p["phi_j"] for p in points[x] if math.isfinite(p["phi_j"])]] if v}
+                 for v in [[(p["phi_j"], p["phi_j_resolution"]) for p in points[x]
+                            if math.isfinite(p["phi_j"])]] if v}
         rng = np.random.default_rng([kBootstrapSeed, round(delta * 1e6)])
         star, err, maxima, flat = (maximum_position(mixed, rng) if mixed
                                    else (math.nan, math.nan, math.nan, False))
         row.update({"x_small_star": star, "x_small_star_err": err,
                     "x_small_star_bootstrap_maxima": maxima, "x_small_star_flat": int(flat),
-                    "phi_j_max_mean": max(float(np.mean(v)) for v in mixed.values())
+                    "phi_j_max_mean": max(float(np.mean([phi for phi, _ in v]))
+                                          for v in mixed.values())
                     if mixed else math.nan})
         out.append(row)
     appearing = [r["size_ratio"] for r in out if r["line"] == PRESENT]

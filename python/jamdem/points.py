@@ -13,8 +13,9 @@ class InputError(Exception):
 
 
 def read_points(directory):
-    """The complete points of a sweep directory, one dict per point (seed). φ_J, n_L and n_S
-    are nan unless the branch located φ_J (status "found"); `jump` (the largest rise of n_S
+    """The complete points of a sweep directory, one dict per point (seed). φ_J (± its
+    resolution, the half-width of the interval it lies in), n_L and n_S are nan unless the
+    branch located φ_J (status "found"); `jump` (the largest rise of n_S
     within one interval) is nan where the branch had no candidate for a second transition."""
     if not os.path.isdir(directory):
         raise InputError(f"{directory}: no such directory")
@@ -38,6 +39,7 @@ def read_points(directory):
                 **identity(s),
                 "status": str(jam["status"]),
                 "phi_j": float(jam["phi_j"]) if found else math.nan,
+                "phi_j_resolution": float(jam["phi_j_resolution"]) if found else math.nan,
                 "second_transition": second,
                 "phi_jc": float(rise["phi_jc"]) if second else math.nan,
                 "n_large": float(jam["n_large"]) if found else math.nan,

@@ -34,7 +34,8 @@ def write_point(sweep, delta, xs, large, seed, phi_j, jump, second=False, comple
         "complete": complete, "seed": seed,
         "system": {"size_ratio": delta, "x_small_requested": xs, "large_particles": large,
                    "small_particles": 10 * large},
-        "jamming": {"status": status, "phi_j": phi_j, "second_transition": second,
+        "jamming": {"status": status, "phi_j": phi_j, "phi_j_resolution": 0.001,
+                    "second_transition": second,
                     "n_large": 0.98, "n_small": 0.01},
     }
     if jump is not None:  # a branch without a candidate for a second transition has none

@@ -103,6 +103,18 @@ class LinesTest(unittest.TestCase):
         self.assertEqual(plateau["x_small_star_flat"], 1)
         self.assertTrue(math.isnan(plateau["x_small_star"]))
 
+    def test_seeds_that_agree_to_the_last_state_leave_the_resolution_as_the_error(self):
+        # Every seed's φ_J on the states' grid (Δφ = 0.002, φ_J ± 0.001), all alike: the
+        # spread over seeds is nil, the maximum is located only as well as the grid allows.
+        def on_grid(d, xs):  # a broad maximum: 0.0016 lower 0.04 away from it
+            return round((0.80 - (xs - 0.19) ** 2) / 0.002) * 0.002
+        self.diagram(self.tmp, on_grid, lambda d, xs, s: False, deltas=(0.15,), noise=0.0)
+        rows, _ = lines(read_points(self.tmp))
+        (peak,) = rows
+        self.assertGreater(peak["x_small_star_err"], 0.004)  # nil without the grid
+        self.assertLess(peak["x_small_star_bootstrap_maxima"], 1.0)
+        self.assertLess(abs(peak["x_small_star"] - 0.19), 2.0 * peak["x_small_star_err"])
+
     def test_the_command_writes_one_row_per_size_ratio_and_is_reproducible(self):
         self.diagram(self.tmp, lambda d, xs: peaked(xs), lambda d, xs, s: d == 0.15 and
                      xs == 0.2)
