@@ -148,6 +148,22 @@ TEST_F(Adaptive, LooserCompressionCostsLessUpAndRelaxesAtTheTop) {
     EXPECT_EQ(loose.states.front().index, 0u);
 }
 
+// A step limit on the way up stops the minimisations just above jamming, the dearest of the
+// compression and never analysed; the state at φ_max is then relaxed within the full limit.
+TEST_F(Adaptive, CappedCompressionCostsLessUpAndRelaxesAtTheTop) {
+    const fs::path dir = root_ / "capped";
+    const RunOutcome capped = execute_run(small_branch(dir, {"protocol.compression_max_steps=100"}));
+    const nlohmann::json j = summary(dir), uj = summary(root_ / "uniform");
+    EXPECT_LT(j["force_evaluations"]["compression"].get<std::uint64_t>(),
+              uj["force_evaluations"]["compression"].get<std::uint64_t>());
+    EXPECT_EQ(uj["force_evaluations"]["relaxation_at_phi_max"].get<std::uint64_t>(), 0u);
+    EXPECT_GT(j["force_evaluations"]["relaxation_at_phi_max"].get<std::uint64_t>(), 0u);
+    ASSERT_FALSE(capped.states.empty());
+    EXPECT_TRUE(capped.states.front().converged);
+    EXPECT_EQ(capped.states.front().index, 0u);
+    for (const StaticState& s : capped.states) EXPECT_TRUE(s.converged) << "φ = " << s.phi;
+}
+
 // What a results tree keeps (summary.json, config.toml, states.csv; no checkpoint, no start)
 // is a finished run: read back, not recomputed, whatever the config file's layout; another
 // configuration is refused.

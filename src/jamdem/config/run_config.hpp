@@ -56,6 +56,8 @@ struct ProtocolConfig {
     // Quasistatic only (docs/protocol.md, "Cost of a quasistatic branch"):
     double compression_force_ratio = 0.0;  // FIRE tolerance of the jumps below φ_max, whose
                                            // states are not analysed; 0 = relaxation.force_ratio
+    std::uint64_t compression_max_steps = 0;  // FIRE step limit of those jumps; 0 =
+                                              // relaxation.max_steps
     double coarse_delta_phi = 0.0;  // decompression states every this (a multiple of delta_phi),
                                     // an interval redone at delta_phi where the state changes;
                                     // 0 = every delta_phi

@@ -192,6 +192,10 @@ std::vector<Key> make_schema() {
              closed_open(0.0, 1.0), "",
              "quasistatic only: FIRE tolerance of the jumps up to φ_max (not analysed; the state "
              "at φ_max is relaxed to `relaxation.force_ratio`); 0 = `relaxation.force_ratio`");
+    pro.integer("compression_max_steps", &ProtocolConfig::compression_max_steps, 0, kMaxSteps, "",
+                "quasistatic only: FIRE step limit of each jump up to φ_max (not analysed; the "
+                "state at φ_max is relaxed within `relaxation.max_steps`); 0 = "
+                "`relaxation.max_steps`");
     pro.real("coarse_delta_phi", &ProtocolConfig::coarse_delta_phi, closed(0.0, 0.1), "",
              "quasistatic only: adaptive decompression, states every `coarse_delta_phi`, an "
              "interval redone at `delta_phi` where the state changes; 0 = every `delta_phi`")

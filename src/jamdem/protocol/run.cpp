@@ -93,6 +93,7 @@ RunOutcome Driver::execute() {
     if (pc_.compression_force_ratio > 0.0) {
         compression_relaxation.force_ratio = pc_.compression_force_ratio;
     }
+    if (pc_.compression_max_steps > 0) compression_relaxation.max_steps = pc_.compression_max_steps;
     Simulation& sim = branch_->sim();  // the branch's, for good (Branch::undo assigns it)
     while (cursor().phase != BranchPhase::done) {
         if (cursor().phase == BranchPhase::compress) {
