@@ -134,34 +134,33 @@ TEST_F(Adaptive, KeepsTheJumpInsideARefinedBracket) {
     EXPECT_EQ(j["force_evaluations"]["total"].get<std::uint64_t>(), total_evaluations(j));
 }
 
-// A looser tolerance on the way up (its states are not analysed) costs fewer evaluations there;
-// the state at φ_max is then relaxed to the full tolerance.
-TEST_F(Adaptive, LooserCompressionCostsLessUpAndRelaxesAtTheTop) {
-    const fs::path dir = root_ / "loose";
-    const RunOutcome loose = execute_run(small_branch(dir, {"protocol.compression_force_ratio=0.01"}));
-    const nlohmann::json j = summary(dir), uj = summary(root_ / "uniform");
-    EXPECT_LT(j["force_evaluations"]["compression"].get<std::uint64_t>(),
-              uj["force_evaluations"]["compression"].get<std::uint64_t>());
-    EXPECT_GT(j["force_evaluations"]["relaxation_at_phi_max"].get<std::uint64_t>(), 0u);
-    ASSERT_FALSE(loose.states.empty());
-    EXPECT_TRUE(loose.states.front().converged);
-    EXPECT_EQ(loose.states.front().index, 0u);
-}
-
-// A step limit on the way up stops the minimisations just above jamming, the dearest of the
-// compression and never analysed; the state at φ_max is then relaxed within the full limit.
-TEST_F(Adaptive, CappedCompressionCostsLessUpAndRelaxesAtTheTop) {
-    const fs::path dir = root_ / "capped";
-    const RunOutcome capped = execute_run(small_branch(dir, {"protocol.compression_max_steps=100"}));
-    const nlohmann::json j = summary(dir), uj = summary(root_ / "uniform");
+// A cheaper way up (its states are not analysed) costs fewer evaluations there than the
+// uniform branch's, whose state at φ_max needs no further relaxation; this one's is then relaxed
+// to the full tolerance within the full limit, and every analysed state converges.
+void expect_cheaper_way_up(const fs::path& uniform, const fs::path& dir,
+                           const std::string& option) {
+    const RunOutcome run = execute_run(small_branch(dir, {option}));
+    const nlohmann::json j = summary(dir), uj = summary(uniform);
     EXPECT_LT(j["force_evaluations"]["compression"].get<std::uint64_t>(),
               uj["force_evaluations"]["compression"].get<std::uint64_t>());
     EXPECT_EQ(uj["force_evaluations"]["relaxation_at_phi_max"].get<std::uint64_t>(), 0u);
     EXPECT_GT(j["force_evaluations"]["relaxation_at_phi_max"].get<std::uint64_t>(), 0u);
-    ASSERT_FALSE(capped.states.empty());
-    EXPECT_TRUE(capped.states.front().converged);
-    EXPECT_EQ(capped.states.front().index, 0u);
-    for (const StaticState& s : capped.states) EXPECT_TRUE(s.converged) << "φ = " << s.phi;
+    ASSERT_FALSE(run.states.empty());
+    EXPECT_EQ(run.states.front().index, 0u);
+    for (const StaticState& s : run.states) EXPECT_TRUE(s.converged) << "φ = " << s.phi;
+}
+
+// A looser tolerance on the way up.
+TEST_F(Adaptive, LooserCompressionCostsLessUpAndRelaxesAtTheTop) {
+    expect_cheaper_way_up(root_ / "uniform", root_ / "loose",
+                          "protocol.compression_force_ratio=0.01");
+}
+
+// A step limit on the way up: it stops the minimisations just above jamming, the dearest of the
+// compression.
+TEST_F(Adaptive, CappedCompressionCostsLessUpAndRelaxesAtTheTop) {
+    expect_cheaper_way_up(root_ / "uniform", root_ / "capped",
+                          "protocol.compression_max_steps=100");
 }
 
 // What a results tree keeps (summary.json, config.toml, states.csv; no checkpoint, no start)
