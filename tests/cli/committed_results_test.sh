@@ -5,14 +5,14 @@
 # back by `jamdem sweep` of its config file without computing anything, whatever changed in the
 # code since (the config's printer, keys added with their defaults); committed tables
 # (points.csv, summary.csv, furnas.csv) are those `jamdem sweep --tables-only` writes from the
-# committed points. The onset sweep is complete: `jamdem sweep` of its whole
+# committed points. The preset and its onset sweep are complete: `jamdem sweep` of either whole
 # config computes nothing on a fresh checkout. Usage:
 # committed_results_test.sh JAMDEM REPO_ROOT
 source "$(dirname "$0")/common.sh" "$1"
 repo=$2
 checked=0
 # "whole": the committed points are the whole sweep; "points": a part of it, read back point by point.
-sweeps=("points results/paper configs/paper_sweep.toml" "whole results/paper/onset configs/paper_onset_sweep.toml"
+sweeps=("whole results/paper configs/paper_sweep.toml" "whole results/paper/onset configs/paper_onset_sweep.toml"
         "points results/paper/phi_max_0.94 configs/paper_sweep.toml --set protocol.phi_max=0.94")
 for dir in "$repo"/results/finite_size/nl*/; do
     [ -d "$dir" ] || continue

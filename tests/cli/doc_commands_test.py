@@ -66,6 +66,8 @@ RUNS = {
     "results/refinement/d0.15_x0.2_s?_dphi0.0005 results/finite_size/nl300/points/d0.15_x0.2_s? "
     "results/refinement/nl300_d0.15_x0.2_s?_dphi0.0005":
         "{} --out finite_size_collapse",
+    "/usr/bin/python3 python/plot_sweep.py results/paper --fig2 0.15,0.1 --fig2 0.15,0.2 "
+    "--fig2 0.15,0.5 --fig2 0.28,0.14": "{} --out paper_figures",
     # docs/analysis.md
     "jamdem furnas": "{}",
     "/usr/bin/python3 python/transition_lines.py results/paper": "{} --out transition_lines.csv",
