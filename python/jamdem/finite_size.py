@@ -16,7 +16,8 @@ that the N = 6000 preset's points add the N_L they have there. Written to --out
 - finite_size_fits.csv: per (δ, X_S) the least-squares fit of every seed's φ_J to
   φ_J(N_L) = φ_∞ − a / √N_L, with standard errors from the residuals (nan with fewer than three
   points or two distinct N_L);
-- finite_size.png and .pdf: φ_J against 1/√N_L with the fits, and the jump against N_L.
+- finite_size.png and .pdf: φ_J against 1/√N_L with the fits, and the jump against N_L
+  (with --branches a third panel: each branch's collapse width against N_L).
 
 With --branches RUN_DIR ... (run directories: a summary.json and a states.csv each, such as a
 sweep's points/* or the refined branches of results/refinement/) also
@@ -197,8 +198,12 @@ def collapses(directories):
     return out
 
 
-def figure(table_rows, fit_rows, out_dir, written):
-    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
+def figure(table_rows, fit_rows, collapse_rows=()):
+    """φ_J against 1/√N_L with the fits, and the jump against N_L; with collapse rows a third
+    panel, the width of each branch's collapse against N_L beside the spacing of its states."""
+    panels = 3 if collapse_rows else 2
+    fig, axes = plt.subplots(1, panels, figsize=(5.5 * panels, 4.2))
+    left, right = axes[0], axes[1]
     keys = sorted({(r["size_ratio"], r["x_small"]) for r in table_rows})
     colours = {k: plt.get_cmap("tab10")(i % 10) for i, k in enumerate(keys)}
     fit_of = {(f["size_ratio"], f["x_small"]): f for f in fit_rows}
@@ -232,6 +237,36 @@ def figure(table_rows, fit_rows, out_dir, written):
     right.set_ylabel(r"largest single-interval rise of $n_S$")
     right.set_ylim(0.0, 1.0)
     right.set_title("filled: a second transition in most seeds", fontsize=10)
+    if collapse_rows:
+        collapse_panel(axes[2], collapse_rows)
+    # One N_L axis for the jump and the collapse, spanning every size either shows.
+    sizes = [r["large"] for r in table_rows] + [r["large"] for r in collapse_rows]
+    for ax in axes[1:] if sizes else ():
+        ax.set_xlim(min(sizes) / 1.3, max(sizes) * 1.3)
+    return fig
+
+
+def collapse_panel(ax, collapse_rows):
+    """Each branch's collapse width at its N_L, one marker per spacing Δφ of the states, with
+    the width a step has at that spacing (Δφ itself) as a dotted line."""
+    spacings = sorted({round(r["delta_phi"], 6) for r in collapse_rows}, reverse=True)
+    markers = ["o", "s", "^", "D"]
+    for i, spacing in enumerate(spacings):
+        g = [r for r in collapse_rows if round(r["delta_phi"], 6) == spacing]
+        c = plt.get_cmap("tab10")(i % 10)
+        ax.plot([r["large"] for r in g], [r["width"] for r in g], ls="none",
+                marker=markers[i % len(markers)], color=c, mfc="white",
+                label=rf"$\Delta\phi$ = {spacing:g}")
+        ax.axhline(spacing, color=c, ls=":", lw=1)
+    ax.set_xscale("log")
+    ax.set_xlabel(r"$N_L$")
+    ax.set_ylabel(r"width of the collapse of $n_S$")
+    ax.set_ylim(bottom=0.0)
+    ax.set_title("dotted: a step at the branch's spacing", fontsize=10)
+    ax.legend(fontsize=8)
+
+
+def save_figure(fig, out_dir, written):
     os.makedirs(out_dir, exist_ok=True)
     for ext in ("png", "pdf"):
         path = os.path.join(out_dir, f"finite_size.{ext}")
@@ -270,7 +305,7 @@ def main(argv=None):
         path = os.path.join(args.out, name)
         write_csv(path, columns, data)
         written.append(path)
-    figure(table_rows, fit_rows, args.out, written)
+    save_figure(figure(table_rows, fit_rows, collapse_rows), args.out, written)
     for path in written:
         print(path)
     return 0

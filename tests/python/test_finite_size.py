@@ -21,7 +21,7 @@ sys.path.insert(0, os.path.join(ROOT, "python"))
 
 import finite_size  # noqa: E402,F401 (puts the built package on the path)
 from jamdem.finite_size import (  # noqa: E402
-    collapse, fit_inverse_sqrt, fits, joined_points, read_points, table)
+    collapse, figure, fit_inverse_sqrt, fits, joined_points, plt, read_points, table)
 
 PYTHON = "/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable
 
@@ -174,6 +174,26 @@ class CollapseTest(unittest.TestCase):
         self.assertEqual(len(bad.stderr.strip().splitlines()), 1, bad.stderr)
         self.assertIn("summary.json", bad.stderr)
         self.assertFalse(os.path.exists(os.path.join(tmp, "o2")))
+
+
+    def test_the_figure_shows_each_branch_width_at_its_size(self):
+        rows = [{"large": 80, "delta_phi": 0.002, "width": 0.0025},
+                {"large": 300, "delta_phi": 0.002, "width": 0.0042},
+                {"large": 300, "delta_phi": 0.0005, "width": 0.0009}]
+        fig = figure([], [], rows)
+        self.addCleanup(plt.close, fig)
+        self.assertEqual(len(fig.axes), 3)
+        panel = fig.axes[2]
+        shown = [(float(x), float(y)) for line in panel.get_lines()
+                 for x, y in zip(line.get_xdata(), line.get_ydata())]
+        for r in rows:
+            self.assertIn((r["large"], r["width"]), shown)
+        lo, hi = panel.get_xlim()
+        self.assertLess(lo, 80)
+        self.assertGreater(hi, 300)
+        two = figure([{"size_ratio": 0.15, "x_small": 0.2, "large": 75}], [])
+        self.addCleanup(plt.close, two)
+        self.assertEqual(len(two.axes), 2)
 
 
 class TableTest(unittest.TestCase):
