@@ -175,7 +175,6 @@ class CollapseTest(unittest.TestCase):
         self.assertIn("summary.json", bad.stderr)
         self.assertFalse(os.path.exists(os.path.join(tmp, "o2")))
 
-
     def test_the_figure_shows_each_branch_width_at_its_size(self):
         rows = [{"large": 80, "delta_phi": 0.002, "width": 0.0025},
                 {"large": 300, "delta_phi": 0.002, "width": 0.0042},
@@ -188,6 +187,9 @@ class CollapseTest(unittest.TestCase):
                  for x, y in zip(line.get_xdata(), line.get_ydata())]
         for r in rows:
             self.assertIn((r["large"], r["width"]), shown)
+        levels = [[float(y) for y in line.get_ydata()] for line in panel.get_lines()]
+        for spacing in (0.002, 0.0005):  # the width of a step at each spacing, dotted
+            self.assertIn([spacing, spacing], levels)
         lo, hi = panel.get_xlim()
         self.assertLess(lo, 80)
         self.assertGreater(hi, 300)
