@@ -148,9 +148,9 @@ add_test(NAME cli.golden
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/golden_test.sh $<TARGET_FILE:jamdem>
           ${PROJECT_SOURCE_DIR}/configs ${CMAKE_CURRENT_SOURCE_DIR}/data/golden)
 
-# Run directories of the jamdem before checkpoint format 3: a killed one resumes, a finished
+# Run directories of older jamdems (checkpoint formats 2 and 3): killed ones resume, a finished
 # one is reported complete.
-add_test(NAME cli.format2_directories
+add_test(NAME cli.older_run_directories
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compat_test.sh $<TARGET_FILE:jamdem>
           ${CMAKE_CURRENT_SOURCE_DIR}/data/compat)
 

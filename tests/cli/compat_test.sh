@@ -1,20 +1,24 @@
 #!/usr/bin/env bash
-# Run directories written by jamdem at bbaebd7 (checkpoint format 2, tests/data/compat/): the
-# killed one resumes and ends with the states.csv and timeseries.csv that an uninterrupted run
-# of this jamdem writes; the finished one is reported complete and left as it is.
+# Run directories written by older jamdems (tests/data/compat/): killed ones, by jamdem at
+# bbaebd7 (checkpoint format 2) and at 4dac8d2 (format 3), resume and end with the states.csv and
+# timeseries.csv that an uninterrupted run of this jamdem writes; the finished one (bbaebd7) is
+# reported complete and left as it is.
 #   compat_test.sh JAMDEM DATA_DIR
 source "$(dirname "$0")/common.sh" "$1"
 data=$2
 config=$data/tiny.toml
 "$jamdem" run -q "$config" -o "$work/straight" >/dev/null || fail "uninterrupted run failed"
 
-cp -r "$data/format2_killed" "$work/killed"
-out=$("$jamdem" run -q "$config" -o "$work/killed" 2>&1); rc=$?
-[ "$rc" -eq 0 ] && grep -q "^resumed and finished" <<<"$out" \
-    && echo "ok: format-2 checkpoint resumed" || fail "format-2 checkpoint: rc $rc: $out"
-for f in states.csv timeseries.csv; do
-    cmp -s "$work/straight/$f" "$work/killed/$f" && echo "ok: $f identical to an uninterrupted run" \
-        || fail "$f of the resumed format-2 run differs from an uninterrupted run"
+for format in 2 3; do
+    killed=$work/format${format}_killed
+    cp -r "$data/format${format}_killed" "$killed"
+    out=$("$jamdem" run -q "$config" -o "$killed" 2>&1); rc=$?
+    [ "$rc" -eq 0 ] && grep -q "^resumed and finished" <<<"$out" \
+        && echo "ok: format-$format checkpoint resumed" || fail "format-$format checkpoint: rc $rc: $out"
+    for f in states.csv timeseries.csv; do
+        cmp -s "$work/straight/$f" "$killed/$f" && echo "ok: format $format: $f identical to an uninterrupted run" \
+            || fail "$f of the resumed format-$format run differs from an uninterrupted run"
+    done
 done
 
 cp -r "$data/format2_finished" "$work/finished"

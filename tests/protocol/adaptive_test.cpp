@@ -13,6 +13,9 @@
 
 #include "jamdem/core/error.hpp"
 #include "jamdem/io/config.hpp"
+#include "jamdem/io/text_file.hpp"
+#include "jamdem/protocol/branch_cursor.hpp"
+#include "jamdem/protocol/checkpoint.hpp"
 #include "jamdem/protocol/run.hpp"
 #include "jamdem/version.hpp"
 
@@ -193,6 +196,60 @@ TEST_F(Adaptive, FinishedRunIsRecognisedFromItsKeptFiles) {
     EXPECT_THROW(execute_run(small_branch(dir, {"system.seed=3"})), InputError);
 }
 
+// Relaxations longer than output.checkpoint_every steps are checkpointed inside. A run stopped
+// at every checkpoint and resumed each time, in the compression's relaxations, inside coarse
+// trials (some then undone, back to the state the checkpoint kept) and inside fine walks, ends
+// with the states and time series of the same run uninterrupted, bit for bit, and counts the
+// same evaluations.
+TEST_F(Adaptive, StoppedInsideEveryLongRelaxationResumesBitForBit) {
+    const std::vector<std::string> options = {"protocol.coarse_delta_phi=0.01",
+                                              "output.checkpoint_every=200"};
+    const fs::path straight = root_ / "straight";
+    execute_run(small_branch(straight, options));
+    const fs::path dir = root_ / "stopped";
+    const fs::path checkpoint = dir / "checkpoint.bin";
+    int sessions = 0, compressing = 0, in_trials = 0, in_walks = 0, undone = 0;
+    bool stopped_in_trial = false;
+    std::uint64_t discarded = 0;  // at the last stop
+    for (;; ++sessions) {
+        ASSERT_LT(sessions, 10000);
+        const auto last = fs::exists(checkpoint) ? fs::last_write_time(checkpoint)
+                                                  : fs::file_time_type::min();
+        // Stops at the first poll after this session's first checkpoint.
+        auto stop = [&] { return fs::exists(checkpoint) && fs::last_write_time(checkpoint) != last; };
+        try {
+            execute_run(small_branch(dir, options), {}, stop);
+            break;
+        } catch (const RunCancelled&) {
+        }
+        const std::string origin = checkpoint.string();
+        const Checkpoint c = decode_checkpoint(read_maybe_gzipped(origin), origin);
+        const BranchCursor at = read_cursor_block(c.protocol, origin);
+        EXPECT_EQ(at.in_trial != 0, c.kept.has_value());
+        // A trial stopped inside and undone after the resume: back to the state it kept.
+        undone += stopped_in_trial && at.discarded_evaluations > discarded;
+        stopped_in_trial = at.in_trial != 0;
+        discarded = at.discarded_evaluations;
+        if (at.relaxing == 0) continue;
+        EXPECT_GT(at.relaxation.steps, 0u);
+        compressing += at.phase == BranchPhase::compress;
+        in_trials += at.in_trial != 0;
+        in_walks += at.fine_until != 0;
+    }
+    std::printf("%d sessions; inside relaxations: %d compressing, %d in trials (%d undone after "
+                "the resume), %d in fine walks\n",
+                sessions, compressing, in_trials, undone, in_walks);
+    EXPECT_GT(compressing, 0);
+    EXPECT_GT(in_trials, 0);
+    EXPECT_GT(undone, 0);
+    EXPECT_GT(in_walks, 0);
+    EXPECT_EQ(read(dir / "states.csv"), read(straight / "states.csv"));
+    EXPECT_EQ(read(dir / "timeseries.csv"), read(straight / "timeseries.csv"));
+    const nlohmann::json a = summary(dir), u = summary(straight);
+    EXPECT_EQ(a["steps"], u["steps"]);
+    EXPECT_EQ(a["force_evaluations"], u["force_evaluations"]);
+}
+
 // A checkpoint of an older format is refused with a message naming the formats.
 TEST_F(Adaptive, CheckpointOfAnotherFormatIsRefused) {
     const fs::path dir = root_ / "old_format";
@@ -207,7 +264,7 @@ TEST_F(Adaptive, CheckpointOfAnotherFormatIsRefused) {
         FAIL() << "an old checkpoint was read";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("written by an older jamdem (checkpoint format 1; "
-                                             "this jamdem reads formats 2 and 3)"),
+                                             "this jamdem reads formats 2 to 4)"),
                   std::string::npos)
             << e.what();
     }

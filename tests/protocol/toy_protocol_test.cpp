@@ -84,7 +84,7 @@ ToyResult run_toy(const RunConfig& config, double target, std::uint64_t stop_aft
                          [&](const StaticState& s, bool) { states.push_back(s); });
     auto checkpoint = [&] {
         sampler.collect(/*wait_all=*/true);
-        store.save_checkpoint(*sim, raw_block(kToy, kToyVersion, cursor), series, states);
+        store.save_checkpoint(*sim, raw_block(kToy, kToyVersion, cursor), series, states, nullptr);
     };
     const double scale = 2.0 * config.material.large_radius / config.material.stiffness;
     std::uint64_t session_steps = 0;

@@ -91,7 +91,8 @@ enum class SnapshotFormat { text, compressed };
 struct OutputConfig {
     std::string directory = "run";
     std::uint64_t timeseries_every = 2000;   // steps between time-series rows
-    std::uint64_t checkpoint_every = 500000;  // steps between checkpoints (also at phase ends)
+    std::uint64_t checkpoint_every = 500000;  // steps between checkpoints (also at phase ends and
+                                              // every this many steps of one relaxation)
     std::uint64_t snapshot_every = 10;       // every k-th static state gets a snapshot (0: none)
     SnapshotFormat snapshot_format = SnapshotFormat::text;
     int threads = 0;  // relaxation workers; 0 = hardware threads (the branch mostly waits on them)

@@ -33,7 +33,8 @@ inline Vec3 kicked(Vec3 v, const Vec3& force, double dt, double inverse_inertia)
 }  // namespace
 
 MinimizeResult FireMinimizer::minimize(ParticleTeam& team, const ContactModel& elastic,
-                                       double md_time_step) const {
+                                       double md_time_step, const FireProgress* resume,
+                                       const FirePause& pause) const {
     const MinimizeSettings& settings = settings_;
     Particles& particles = team.modify();  // FIRE steps on the shared arrays
     const std::size_t n = particles.size();
@@ -55,11 +56,13 @@ MinimizeResult FireMinimizer::minimize(ParticleTeam& team, const ContactModel& e
     const double dt0 = md_time_step * std::sqrt(largest / smallest);
     const double dt_max = kMaxStepFactor * dt0;
     const double dt_min = kMinStepFactor * dt0;
-    double dt = dt0;
-    double alpha = kAlphaStart;
-    std::uint64_t positive = 0;
+    double dt = resume ? resume->dt : dt0;
+    double alpha = resume ? resume->alpha : kAlphaStart;
+    std::uint64_t positive = resume ? resume->positive : 0;
 
-    for (auto& v : particles.velocity) v = {};
+    if (!resume) {
+        for (auto& v : particles.velocity) v = {};
+    }
     team.compute_forces(elastic, 0.0, 0.0);
     ForceSchedule& schedule = team.schedule();
 
@@ -67,8 +70,12 @@ MinimizeResult FireMinimizer::minimize(ParticleTeam& team, const ContactModel& e
     // not depend on the thread count (each thread fills the entries of its own slabs).
     std::vector<double> power_by_slab, f2_by_slab, downhill_v2_by_slab, uphill_v2_by_slab;
     MinimizeResult result;
+    result.steps = resume ? resume->steps : 0;
+    // A resumed minimisation made its check at this step before it was paused.
+    bool checked = resume != nullptr;
     for (;;) {
-        if (result.steps % settings.check_every == 0 || result.steps >= settings.max_steps) {
+        if (!checked &&
+            (result.steps % settings.check_every == 0 || result.steps >= settings.max_steps)) {
             const ForceTotals t =
                 measure_contacts(elastic, team.box(), team.neighbors().pairs(), particles);
             double net2 = 0.0;
@@ -84,7 +91,16 @@ MinimizeResult FireMinimizer::minimize(ParticleTeam& team, const ContactModel& e
                                           static_cast<double>(t.contacts);
             result.converged = unjammed || balanced;
             if (result.converged || result.steps >= settings.max_steps) break;
+            if (pause) {
+                const std::size_t rebuilds = team.neighbors().rebuild_count();
+                pause({result.steps, dt, alpha, positive});
+                if (team.neighbors().rebuild_count() != rebuilds) {
+                    set_inertia();
+                    team.compute_forces(elastic, 0.0, 0.0);
+                }
+            }
         }
+        checked = false;
         const auto slabs = static_cast<std::size_t>(schedule.slab_count());
         power_by_slab.resize(slabs);
         f2_by_slab.resize(slabs);

@@ -6,6 +6,7 @@
 /// relaxes at the same pace as they do. Sums over particles are taken per slab, then over the
 /// slabs in order, so results do not depend on the thread count.
 #include <cstdint>
+#include <functional>
 
 #include "jamdem/dynamics/particle_team.hpp"
 
@@ -24,15 +25,32 @@ struct MinimizeResult {
     bool converged = false;
 };
 
+/// Where a minimisation is between two steps: with the particles' positions and velocities,
+/// what it needs to go on bit for bit (a checkpoint inside a long minimisation).
+struct FireProgress {
+    std::uint64_t steps = 0;     // FIRE steps taken
+    double dt = 0.0;             // the next step's time step [s]
+    double alpha = 0.0;          // the next step's mixing
+    std::uint64_t positive = 0;  // steps since the power F·v was last negative
+};
+
+/// Called at every convergence check that does not end the minimisation, before the next step.
+/// It may rebuild the team's neighbor list (a checkpoint does); the minimisation then
+/// recomputes the forces from the new list, as a minimisation resumed there does.
+using FirePause = std::function<void(const FireProgress&)>;
+
 class FireMinimizer {
 public:
     explicit FireMinimizer(const MinimizeSettings& settings) : settings_(settings) {}
 
     /// Minimises the energy of `elastic` (a model without dashpots) at fixed box from rest,
     /// and leaves the particles at rest. md_time_step: the MD step of the real masses [s],
-    /// which sets FIRE's initial step.
-    MinimizeResult minimize(ParticleTeam& team, const ContactModel& elastic,
-                            double md_time_step) const;
+    /// which sets FIRE's initial step. With `resume`, goes on from the check at which `pause`
+    /// was given that progress instead, the velocities those of the team's particles; the
+    /// result's steps count from the minimisation's start.
+    MinimizeResult minimize(ParticleTeam& team, const ContactModel& elastic, double md_time_step,
+                            const FireProgress* resume = nullptr,
+                            const FirePause& pause = {}) const;
 
 private:
     MinimizeSettings settings_;

@@ -123,7 +123,8 @@ void Simulation::deform(double factor) {
     team_.compute_forces(model_, 0.0, params_.drag);
 }
 
-MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
+MinimizeResult Simulation::minimize(const MinimizeSettings& settings, const FireProgress* resume,
+                                    const FirePause& pause) {
     ContactModel elastic = model_;
     const int species = elastic.table.species_count();
     for (Species a = 0; a < species; ++a) {
@@ -135,9 +136,18 @@ MinimizeResult Simulation::minimize(const MinimizeSettings& settings) {
     }
     kick_pending_ = false;  // FIRE starts from rest
     strain_rate_ = 0.0;
+    const std::uint64_t start = step_count_ - (resume ? resume->steps : 0);
+    FirePause counted;
+    if (pause) {
+        counted = [&](const FireProgress& progress) {
+            step_count_ = start + progress.steps;
+            pause(progress);
+        };
+    }
     const MinimizeResult result = FireMinimizer(settings).minimize(team_, elastic,
-                                                                   params_.time_step);
-    step_count_ += result.steps;
+                                                                   params_.time_step, resume,
+                                                                   counted);
+    step_count_ = start + result.steps;
     team_.compute_forces(model_, 0.0, params_.drag);  // at rest: the contact forces alone
     return result;
 }

@@ -72,7 +72,10 @@ public:
     /// inertia is m (R_max/R), so that a large sphere touching many small ones relaxes at the
     /// same pace as they do. Ends at rest; steps count in step_count(). Threads as in step():
     /// one team per FIRE step, its sums taken per slab, so results do not depend on them.
-    MinimizeResult minimize(const MinimizeSettings& settings);
+    /// `resume` and `pause` as in FireMinimizer::minimize; step_count() is up to date when
+    /// `pause` is called, and a state() saved there continues with `resume`.
+    MinimizeResult minimize(const MinimizeSettings& settings, const FireProgress* resume = nullptr,
+                            const FirePause& pause = {});
 
     /// The particles at the last full step (this applies a pending half kick, see step()).
     const Particles& particles();

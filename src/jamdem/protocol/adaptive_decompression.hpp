@@ -6,7 +6,9 @@
 /// the trial is undone (its evaluations count as discarded) and the interval walked at
 /// delta_phi, so that states.csv holds the path actually taken. Where the interval above was
 /// walked fine and changed over its whole width, the branch is inside a change and the interval
-/// is walked fine at once. Decided from the states alone, so a resumed run decides the same.
+/// is walked fine at once. Decided from the states alone, so a resumed run decides the same; a
+/// checkpoint inside the interval (in its trial or its fine walk, branch_cursor.hpp) resumes
+/// there.
 #include <cstdint>
 #include <functional>
 #include <vector>

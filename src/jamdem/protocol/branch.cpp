@@ -3,6 +3,7 @@
 #include <cmath>
 #include <utility>
 
+#include "jamdem/core/error.hpp"
 #include "jamdem/protocol/health.hpp"
 #include "jamdem/protocol/run_store.hpp"
 #include "jamdem/protocol/schedule.hpp"
@@ -10,9 +11,12 @@
 namespace jamdem {
 
 Branch::Branch(const RunConfig& config, const ResolvedRun& resolved, Simulation sim,
-               BranchCursor cursor, std::string timeseries)
+               BranchCursor cursor, std::string timeseries,
+               std::optional<Simulation> trial_origin)
     : config_(config), resolved_(resolved), sim_(std::move(sim)), cursor_(cursor),
-      timeseries_(std::move(timeseries)) {}
+      timeseries_(std::move(timeseries)), trial_origin_(std::move(trial_origin)) {
+    JAMDEM_ASSERT(trial_origin_.has_value() == (cursor_.in_trial != 0));
+}
 
 void Branch::count_steps(std::uint64_t steps) { cursor_.count(steps * resolved_.particles()); }
 
@@ -49,10 +53,18 @@ void Branch::run_ramp(const std::function<void()>& after_step) {
     }
 }
 
-RelaxationResult Branch::jump_to(double phi, const RelaxationConfig& relaxation) {
-    sim_.deform(std::cbrt(sim_.packing_fraction() / phi));
-    const RelaxationResult r = relax(sim_, relaxation, resolved_.energy_scale);
+RelaxationResult Branch::relax(const RelaxationConfig& relaxation, const FireProgress* resume,
+                               const FirePause& pause) {
+    const RelaxationResult r =
+        jamdem::relax(sim_, relaxation, resolved_.energy_scale, resume, pause);
     count_steps(r.steps);
+    return r;
+}
+
+RelaxationResult Branch::jump_to(double phi, const RelaxationConfig& relaxation,
+                                 const FireProgress* resume, const FirePause& pause) {
+    if (!resume) sim_.deform(std::cbrt(sim_.packing_fraction() / phi));
+    const RelaxationResult r = relax(relaxation, resume, pause);
     check_health(sim_, r.final, config_, resolved_);
     timeseries_ += timeseries_row(sim_.step_count(), resolved_.time_step,
                                   static_cast<int>(cursor_.phase), r.final);
@@ -67,12 +79,28 @@ double Branch::remaining_steps() const {
         resolved_.reference_contact_time, resolved_.time_step) / resolved_.time_step;
 }
 
-void Branch::undo(Trial trial) {
-    cursor_.discarded_evaluations +=
-        cursor_.decompression_evaluations - trial.decompression_evaluations;
-    cursor_.decompression_evaluations = trial.decompression_evaluations;
-    sim_ = std::move(trial.sim);
-    timeseries_.resize(trial.series_length);
+void Branch::begin_trial() {
+    JAMDEM_ASSERT(!trial_origin_);
+    trial_origin_.emplace(sim_);
+    cursor_.in_trial = 1;
+    cursor_.trial_series_length = timeseries_.size();
+    cursor_.trial_evaluations = cursor_.decompression_evaluations;
+}
+
+void Branch::undo_trial() {
+    JAMDEM_ASSERT(trial_origin_);
+    cursor_.discarded_evaluations += cursor_.decompression_evaluations - cursor_.trial_evaluations;
+    cursor_.decompression_evaluations = cursor_.trial_evaluations;
+    sim_ = std::move(*trial_origin_);
+    timeseries_.resize(cursor_.trial_series_length);
+    keep_trial();
+}
+
+void Branch::keep_trial() {
+    trial_origin_.reset();
+    cursor_.in_trial = 0;
+    cursor_.trial_series_length = 0;
+    cursor_.trial_evaluations = 0;
 }
 
 }  // namespace jamdem

@@ -5,12 +5,14 @@
 /// records a row every output.timeseries_every; a quasistatic jump deforms the box at once and
 /// relaxes the branch itself, then checks and records it. Every step's force evaluations count
 /// in the cursor's phase. A trial (adaptive decompression) can be undone: the simulation, the
-/// rows and the counts go back to where it began, and its evaluations count as discarded.
+/// rows and the counts go back to where it began, and its evaluations count as discarded; the
+/// branch keeps the simulation it began from (trial_origin()) for a checkpoint inside it.
 /// Checkpoints, static states and the caller's hooks are not its business: the driver runs
-/// them from `after_step`.
+/// them from `after_step` and from a relaxation's `pause`.
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "jamdem/config/run_config.hpp"
@@ -23,9 +25,11 @@ namespace jamdem {
 
 class Branch {
 public:
-    /// `config` and `resolved` must outlive the branch.
+    /// `config` and `resolved` must outlive the branch. `trial_origin`: where the trial the
+    /// cursor is in began (a checkpoint inside one).
     Branch(const RunConfig& config, const ResolvedRun& resolved, Simulation sim,
-           BranchCursor cursor, std::string timeseries);
+           BranchCursor cursor, std::string timeseries,
+           std::optional<Simulation> trial_origin = {});
 
     Simulation& sim() { return sim_; }
     const Simulation& sim() const { return sim_; }
@@ -39,22 +43,26 @@ public:
     bool begin_segment(std::uint64_t segment);
     /// The rest of the current dynamic ramp, step by step; `after_step` after each.
     void run_ramp(const std::function<void()>& after_step);
-    /// Quasistatic: an affine jump to φ = `phi`, then relaxation of the branch itself.
-    RelaxationResult jump_to(double phi, const RelaxationConfig& relaxation);
+    /// Relaxation of the branch itself at its volume (relax()'s `resume` and `pause`).
+    RelaxationResult relax(const RelaxationConfig& relaxation, const FireProgress* resume,
+                           const FirePause& pause);
+    /// Quasistatic: an affine jump to φ = `phi`, then relaxation of the branch itself, checked
+    /// and recorded. With `resume`, the branch is already at the jump's φ (a checkpoint inside
+    /// its relaxation) and the relaxation goes on.
+    RelaxationResult jump_to(double phi, const RelaxationConfig& relaxation,
+                             const FireProgress* resume, const FirePause& pause);
     /// Steps a dynamic branch still needs from here (its simulated time left over dt).
     double remaining_steps() const;
 
-    /// Where a trial began.
-    struct Trial {
-        Simulation sim;
-        std::size_t series_length = 0;
-        std::uint64_t decompression_evaluations = 0;
-    };
-    Trial begin_trial() const {
-        return {sim_, timeseries_.size(), cursor_.decompression_evaluations};
-    }
-    /// Undoes everything since `trial` began; its decompression evaluations become discarded.
-    void undo(Trial trial);
+    /// Begins a trial here (not inside one): the cursor notes it, the branch keeps this state.
+    void begin_trial();
+    /// Undoes everything since the trial began and ends it; its decompression evaluations
+    /// become discarded.
+    void undo_trial();
+    /// Ends the trial, keeping what it did.
+    void keep_trial();
+    /// The simulation the current trial began from; null outside a trial.
+    Simulation* trial_origin() { return trial_origin_ ? &*trial_origin_ : nullptr; }
 
 private:
     const RunConfig& config_;
@@ -62,6 +70,7 @@ private:
     Simulation sim_;
     BranchCursor cursor_;
     std::string timeseries_;
+    std::optional<Simulation> trial_origin_;
 };
 
 }  // namespace jamdem

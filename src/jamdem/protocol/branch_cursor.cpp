@@ -1,11 +1,15 @@
 #include "jamdem/protocol/branch_cursor.hpp"
 
+#include <cstring>
+
 namespace jamdem {
 
 namespace {
 
 constexpr const char* kProtocol = "branch";
-constexpr std::uint64_t kCursorVersion = 2;
+constexpr std::uint64_t kCursorVersion = 3;
+// Version 2: the cursor's first 120 bytes, up to its seconds by phase.
+constexpr std::size_t kVersion2Size = 120;
 
 // Version 1: the cursor without its seconds by phase.
 struct CursorV1 {
@@ -64,6 +68,12 @@ ProtocolBlock cursor_block(const BranchCursor& cursor) {
 }
 
 BranchCursor read_cursor_block(const ProtocolBlock& block, const std::string& origin) {
+    if (block.name == kProtocol && block.version == 2) {
+        check_block(block, kProtocol, 2, kVersion2Size, origin);
+        BranchCursor cursor;  // outside a relaxation and an interval: the fields after are 0
+        std::memcpy(static_cast<void*>(&cursor), block.bytes.data(), kVersion2Size);
+        return cursor;
+    }
     if (block.name != kProtocol || block.version != 1) {
         return read_raw_block<BranchCursor>(block, kProtocol, kCursorVersion, origin);
     }

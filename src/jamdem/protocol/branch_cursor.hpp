@@ -1,10 +1,12 @@
 #pragma once
 /// Where the decompression branch (run.hpp) is in its schedule and what it has spent: its
 /// phase, its place on the current ramp or grid, the wall time over sessions and the force
-/// evaluations and wall time by phase. The cursor is the protocol's checkpoint block "branch",
-/// version 2: the struct's raw bytes (checkpoint.hpp's raw_block), so a change of its layout is
-/// a new version. Version 1 (and format-2 checkpoints) held the first 88 bytes, without the
-/// seconds by phase. It is plain data and does nothing.
+/// evaluations and wall time by phase, and where a checkpoint inside a relaxation or an
+/// adaptive interval fell. The cursor is the protocol's checkpoint block "branch", version 3:
+/// the struct's raw bytes (checkpoint.hpp's raw_block), so a change of its layout is a new
+/// version. Version 2 held the first 120 bytes (no checkpoint inside a relaxation), version 1
+/// (and format-2 checkpoints) the first 88, without the seconds by phase. It is plain data and
+/// does nothing.
 #include <cstdint>
 #include <string>
 #include <type_traits>
@@ -40,13 +42,25 @@ struct BranchCursor {
     double compression_seconds = 0.0;
     double relaxation_seconds = 0.0;  // at φ_max
     double decompression_seconds = 0.0;
+    // A checkpoint inside a quasistatic relaxation: the branch is at its jump's φ already, and
+    // `relaxation` is where the relaxation was.
+    std::uint32_t relaxing = 0;
+    // Adaptive decompression: inside a coarse interval's trial (the checkpoint keeps the state it
+    // began from), with the time series' length and the decompression evaluations there.
+    std::uint32_t in_trial = 0;
+    FireProgress relaxation;
+    std::uint64_t trial_series_length = 0;
+    std::uint64_t trial_evaluations = 0;
+    // Adaptive decompression: the last grid index of the interval being walked at delta_phi
+    // (0: none).
+    std::uint64_t fine_until = 0;
 
     /// Adds `evaluations` to the counter of the current phase (none once done).
     void count(std::uint64_t evaluations);
     /// Adds `seconds` to the wall time of the current phase (the decompression's once done).
     void add_seconds(double seconds);
 };
-static_assert(std::is_trivially_copyable_v<BranchCursor> && sizeof(BranchCursor) == 120);
+static_assert(std::is_trivially_copyable_v<BranchCursor> && sizeof(BranchCursor) == 184);
 
 /// summary.json's force evaluations by phase, in its order.
 std::vector<std::pair<std::string, std::uint64_t>> force_evaluations(const BranchCursor& cursor);

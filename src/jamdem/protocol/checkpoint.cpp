@@ -14,17 +14,17 @@ namespace {
 // "JAMDCK" and the format's digit.
 constexpr std::uint64_t kMark = 0x4b43444d414a;  // "JAMDCK"
 constexpr std::uint64_t magic_of(std::uint64_t format) { return kMark | (('0' + format) << 48); }
-constexpr std::uint64_t kFormat = 3;
+constexpr std::uint64_t kFormat = 4;
 constexpr std::uint64_t kOldestFormat = 2;
 // What format 2 held in the block's place: the branch protocol's cursor, as raw bytes.
 constexpr const char* kFormat2Protocol = "branch";
 constexpr std::uint64_t kFormat2BlockVersion = 1;
 constexpr std::size_t kFormat2BlockSize = 88;
 
-// The fields after the protocol block, listed once for writing (BinaryWriter, const data) and
-// reading (BinaryReader).
-template <class Io, class State, class Text, class States>
-void body_fields(Io& io, State& st, Text& timeseries, States& states) {
+// A simulation's state, listed once for writing (BinaryWriter, const data) and reading
+// (BinaryReader).
+template <class Io, class State>
+void state_fields(Io& io, State& st) {
     io.field(st.step_count);
     io.field(st.strain_rate);
     io.field(st.solid_volume);
@@ -36,8 +36,6 @@ void body_fields(Io& io, State& st, Text& timeseries, States& states) {
     io.field(st.particles.inv_mass);
     io.field(st.particles.species);
     io.field(st.particles.tag);
-    io.field(timeseries);
-    io.field(states);
 }
 
 }  // namespace
@@ -58,7 +56,8 @@ void check_block(const ProtocolBlock& block, std::string_view name, std::uint64_
 std::uint64_t write_checkpoint(const std::string& path, const std::string& config,
                                const ProtocolBlock& protocol, const SimulationState& simulation,
                                const std::string& timeseries,
-                               const std::vector<StaticState>& states) {
+                               const std::vector<StaticState>& states,
+                               const SimulationState* kept) {
     AtomicFile file(path);
     BinaryWriter w(file);
     w.field(magic_of(kFormat));
@@ -66,7 +65,11 @@ std::uint64_t write_checkpoint(const std::string& path, const std::string& confi
     w.field(protocol.name);
     w.field(protocol.version);
     w.field(protocol.bytes);
-    body_fields(w, simulation, timeseries, states);
+    state_fields(w, simulation);
+    w.field(timeseries);
+    w.field(states);
+    w.field(std::uint64_t{kept != nullptr});
+    if (kept) state_fields(w, *kept);
     const std::uint64_t bytes = file.size();
     file.commit();
     return bytes;
@@ -80,9 +83,10 @@ Checkpoint decode_checkpoint(std::string bytes, const std::string& origin) {
         throw InputError(origin + ": not a jamdem checkpoint");
     }
     const int format = static_cast<int>((magic >> 48) & 0xff) - '0';
-    if (magic != magic_of(kFormat) && magic != magic_of(kOldestFormat)) {
+    if (format < static_cast<int>(kOldestFormat) || format > static_cast<int>(kFormat) ||
+        magic != magic_of(static_cast<std::uint64_t>(format))) {
         throw InputError(fmt::format(
-            "{}: written by {} jamdem (checkpoint format {}; this jamdem reads formats {} and "
+            "{}: written by {} jamdem (checkpoint format {}; this jamdem reads formats {} to "
             "{}); finish the run with the jamdem that wrote it, or delete the file to start the "
             "run afresh",
             origin, format < static_cast<int>(kOldestFormat) ? "an older" : "a newer", format,
@@ -90,7 +94,7 @@ Checkpoint decode_checkpoint(std::string bytes, const std::string& origin) {
     }
     Checkpoint c;
     r.field(c.config);
-    if (magic == magic_of(kFormat)) {
+    if (format >= 3) {
         r.field(c.protocol.name);
         r.field(c.protocol.version);
         r.field(c.protocol.bytes);
@@ -100,7 +104,13 @@ Checkpoint decode_checkpoint(std::string bytes, const std::string& origin) {
         c.protocol = {kFormat2Protocol, kFormat2BlockVersion,
                       std::string(cursor.data(), cursor.size())};
     }
-    body_fields(r, c.simulation, c.timeseries, c.states);
+    state_fields(r, c.simulation);
+    r.field(c.timeseries);
+    r.field(c.states);
+    std::uint64_t kept = 0;
+    if (format >= 4) r.field(kept);
+    if (kept > 1) throw InputError(origin + ": truncated or corrupt; delete it to start afresh");
+    if (kept == 1) state_fields(r, c.kept.emplace());
     if (!r.at_end()) throw InputError(origin + ": trailing data; delete it to start afresh");
     return c;
 }

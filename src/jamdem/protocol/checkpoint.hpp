@@ -5,13 +5,18 @@
 /// protocol's name and its own layout version. A new protocol, or a protocol changing its
 /// block, changes nothing here.
 ///
-/// Format 3: "JAMDCK3", the run's config (TOML), the block (name, version, bytes), step count,
-/// strain rate, solid volume, box, the particle arrays, timeseries.csv's text, the states.
-/// Format 2 (jamdem before the protocol block) held the decompression branch's cursor as its
+/// A protocol that may have to go back to an earlier state (an adaptive trial) keeps that state
+/// beside the simulation's: the checkpoint holds it too.
+///
+/// Format 4: "JAMDCK4", the run's config (TOML), the block (name, version, bytes), step count,
+/// strain rate, solid volume, box, the particle arrays, timeseries.csv's text, the states, then
+/// a count (0 or 1) and that many kept states (step count, strain rate, solid volume, box, the
+/// particle arrays). Format 3 is format 4 without the kept states. Format 2 (jamdem before the protocol block) held the decompression branch's cursor as its
 /// 88 raw bytes in the block's place; it is read as that protocol's block version 1, which has
 /// the same bytes. Same machine and build only (io/binary.hpp): for resuming, not archiving.
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -35,6 +40,7 @@ struct Checkpoint {
     SimulationState simulation;
     std::string timeseries;  // timeseries.csv as written with it
     std::vector<StaticState> states;
+    std::optional<SimulationState> kept;  // the protocol's earlier state, if it keeps one
 };
 
 /// A block holding the raw bytes of a trivially copyable `value`, for protocols whose state is a
@@ -62,14 +68,15 @@ T read_raw_block(const ProtocolBlock& block, std::string_view name, std::uint64_
     return value;
 }
 
-/// Writes a format-3 checkpoint to `path` atomically, streamed field by field (io/text_file.hpp,
-/// AtomicFile); returns its size [bytes].
+/// Writes a format-4 checkpoint to `path` atomically, streamed field by field (io/text_file.hpp,
+/// AtomicFile); returns its size [bytes]. `kept`: the protocol's earlier state, or null.
 std::uint64_t write_checkpoint(const std::string& path, const std::string& config,
                                const ProtocolBlock& protocol, const SimulationState& simulation,
                                const std::string& timeseries,
-                               const std::vector<StaticState>& states);
+                               const std::vector<StaticState>& states,
+                               const SimulationState* kept);
 
-/// Reads format 3 or 2. Throws InputError naming `origin`: not a checkpoint, written by a
+/// Reads format 4, 3 or 2. Throws InputError naming `origin`: not a checkpoint, written by a
 /// jamdem of another format (older or newer, with what to do), truncated or corrupt (every
 /// length is checked against the bytes left before anything is allocated).
 Checkpoint decode_checkpoint(std::string bytes, const std::string& origin);

@@ -20,8 +20,12 @@ struct RelaxationResult {
     Observables final;  // of the relaxed state
 };
 
-/// Relaxes `sim` in place. energy_scale = k_n d_L² [J] sets the absolute floor.
-RelaxationResult relax(Simulation& sim, const RelaxationConfig& config, double energy_scale);
+/// Relaxes `sim` in place. energy_scale = k_n d_L² [J] sets the absolute floor. `pause` is
+/// called at every check that does not end the relaxation, with where it is (for damped
+/// dynamics only the steps count); given that progress as `resume`, a relaxation of the state
+/// saved there goes on bit for bit. step_count() is up to date when `pause` is called.
+RelaxationResult relax(Simulation& sim, const RelaxationConfig& config, double energy_scale,
+                       const FireProgress* resume = nullptr, const FirePause& pause = {});
 
 /// Whether `o` satisfies the static criterion.
 bool is_static(const Observables& o, std::size_t particles, const RelaxationConfig& config,

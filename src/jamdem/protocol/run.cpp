@@ -5,7 +5,9 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <utility>
 
+#include "jamdem/core/error.hpp"
 #include "jamdem/protocol/adaptive_decompression.hpp"
 #include "jamdem/protocol/bidisperse.hpp"
 #include "jamdem/protocol/branch.hpp"
@@ -62,7 +64,13 @@ private:
         if (since >= config_.output.checkpoint_every) checkpoint();
     }
     void run_ramp();
+    // The branch's relaxations, quasistatic jumps and the one at φ_max: each goes on from
+    // resume_ when the run was checkpointed inside it, and checkpoints inside it when due.
     RelaxationResult jump_to(double phi, const RelaxationConfig& relaxation);
+    RelaxationResult relax_in_place(const RelaxationConfig& relaxation);
+    // Takes resume_ for the relaxation that begins now, and schedules its checkpoints.
+    std::optional<FireProgress> begin_relaxation();
+    void pause(const FireProgress& progress);
     RunOutcome outcome(bool resumed, bool complete, double wall_seconds) const {
         return {resumed, complete, states_,
                 analyze_static_states(states_, resolved_.large, resolved_.small), wall_seconds};
@@ -80,6 +88,9 @@ private:
     std::chrono::steady_clock::time_point stretch_start_ = session_start_;
     double wall_at_load_ = 0.0;
     std::uint64_t last_checkpoint_step_ = 0;
+    std::optional<FireProgress> resume_;  // of the relaxation the checkpoint fell inside
+    std::uint64_t next_relaxation_checkpoint_ = 0;  // relaxation steps of its next checkpoint
+    FirePause pause_ = [this](const FireProgress& progress) { pause(progress); };
 };
 
 RunOutcome Driver::execute() {
@@ -94,10 +105,11 @@ RunOutcome Driver::execute() {
         compression_relaxation.force_ratio = pc_.compression_force_ratio;
     }
     if (pc_.compression_max_steps > 0) compression_relaxation.max_steps = pc_.compression_max_steps;
-    Simulation& sim = branch_->sim();  // the branch's, for good (Branch::undo assigns it)
+    Simulation& sim = branch_->sim();  // the branch's, for good (Branch::undo_trial assigns it)
     while (cursor().phase != BranchPhase::done) {
         if (cursor().phase == BranchPhase::compress) {
-            while (quasistatic && !compression_done(pc_, sim.packing_fraction())) {
+            // A resumed jump is at its φ already, which may be the last.
+            while (quasistatic && (resume_ || !compression_done(pc_, sim.packing_fraction()))) {
                 jump_to(next_compression_phi(pc_, sim.packing_fraction()), compression_relaxation);
                 checkpoint_when_due();
             }
@@ -105,8 +117,7 @@ RunOutcome Driver::execute() {
             enter(BranchPhase::relax_max);
             checkpoint();
         } else if (cursor().phase == BranchPhase::relax_max) {
-            const RelaxationResult r = relax(sim, config_.relaxation, resolved_.energy_scale);
-            branch_->count_steps(r.steps);
+            const RelaxationResult r = relax_in_place(config_.relaxation);
             sampler_.sample(sim, 0, r);
             if (adaptive()) cursor().segment = 0;
             const bool more = adaptive() ? last_grid_index(pc_) > 0 : branch_->begin_segment(1);
@@ -146,8 +157,17 @@ void Driver::start(const SavedRun& saved) {
     const SimulationParams params = simulation_params(config_, resolved_);
     if (saved.kind == SavedRun::Kind::checkpoint) {
         const Checkpoint& c = saved.checkpoint;
-        branch_.emplace(config_, resolved_, Simulation(c.simulation, resolved_.model, params),
-                        read_cursor_block(c.protocol, saved.origin), c.timeseries);
+        std::optional<Simulation> trial_origin;
+        if (c.kept) trial_origin.emplace(*c.kept, resolved_.model, params);
+        BranchCursor at = read_cursor_block(c.protocol, saved.origin);
+        if ((at.in_trial != 0) != c.kept.has_value()) {
+            throw InputError(saved.origin + ": truncated or corrupt; delete it to start afresh");
+        }
+        if (at.relaxing != 0) resume_ = at.relaxation;
+        at.relaxing = 0;
+        at.relaxation = {};
+        branch_.emplace(config_, resolved_, Simulation(c.simulation, resolved_.model, params), at,
+                        c.timeseries, std::move(trial_origin));
         states_ = c.states;
         wall_at_load_ = cursor().wall_seconds;
         last_checkpoint_step_ = branch_->sim().step_count();
@@ -179,7 +199,8 @@ void Driver::account() {
 void Driver::checkpoint() {
     sampler_.collect(/*wait_all=*/true);
     account();
-    store_.save_checkpoint(branch_->sim(), cursor_block(cursor()), branch_->timeseries(), states_);
+    store_.save_checkpoint(branch_->sim(), cursor_block(cursor()), branch_->timeseries(), states_,
+                           branch_->trial_origin());
     last_checkpoint_step_ = branch_->sim().step_count();
 }
 
@@ -191,9 +212,39 @@ void Driver::run_ramp() {
 }
 
 RelaxationResult Driver::jump_to(double phi, const RelaxationConfig& relaxation) {
-    const RelaxationResult r = branch_->jump_to(phi, relaxation);
+    const std::optional<FireProgress> resume = begin_relaxation();
+    const RelaxationResult r =
+        branch_->jump_to(phi, relaxation, resume ? &*resume : nullptr, pause_);
     monitor_.after_jump(*branch_, sampler_, states_.size());
     return r;
+}
+
+RelaxationResult Driver::relax_in_place(const RelaxationConfig& relaxation) {
+    const std::optional<FireProgress> resume = begin_relaxation();
+    return branch_->relax(relaxation, resume ? &*resume : nullptr, pause_);
+}
+
+std::optional<FireProgress> Driver::begin_relaxation() {
+    const std::uint64_t every = config_.output.checkpoint_every;
+    const std::uint64_t done = resume_ ? resume_->steps : 0;
+    next_relaxation_checkpoint_ = (done / every + 1) * every;
+    return std::exchange(resume_, std::nullopt);
+}
+
+// Inside one of the branch's relaxations, at a check: every checkpoint_every steps of the
+// relaxation a checkpoint (the cursor notes where the relaxation is), so that a relaxation
+// shorter than that runs as it would without checkpoints; then the cancel hook.
+void Driver::pause(const FireProgress& progress) {
+    if (progress.steps >= next_relaxation_checkpoint_) {
+        const std::uint64_t every = config_.output.checkpoint_every;
+        next_relaxation_checkpoint_ = (progress.steps / every + 1) * every;
+        cursor().relaxing = 1;
+        cursor().relaxation = progress;
+        checkpoint();
+        cursor().relaxing = 0;
+        cursor().relaxation = {};
+    }
+    monitor_.during_relaxation(*branch_, sampler_);
 }
 
 }  // namespace

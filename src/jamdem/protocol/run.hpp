@@ -45,7 +45,8 @@ struct RunCancelled : std::runtime_error {
 };
 
 /// Runs (or resumes, or reports as complete) the run of `config` in config.output.directory.
-/// `cancelled`, if given, is polled every 500 steps and after each quasistatic jump; when it
+/// `cancelled`, if given, is polled every 500 steps of a ramp, at every check inside a relaxation
+/// of the branch and after each quasistatic jump; when it
 /// returns true the run waits for its state workers and throws RunCancelled, leaving its last
 /// checkpoint: running again resumes from there, with results identical to an uninterrupted
 /// run (a checkpoint written at the moment of cancellation would not give them: its neighbor

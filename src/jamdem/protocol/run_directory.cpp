@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 
 #include <chrono>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -205,15 +206,21 @@ void RunDirectory::save_snapshot(const StaticState& state, const Snapshot& snaps
 
 void RunDirectory::save_checkpoint(Simulation& sim, const ProtocolBlock& protocol,
                                    const std::string& timeseries,
-                                   const std::vector<StaticState>& states) {
+                                   const std::vector<StaticState>& states, Simulation* kept) {
     sim.rebuild_neighbors();
+    std::optional<SimulationState> kept_state;
+    if (kept) {
+        kept->rebuild_neighbors();
+        kept_state = kept->state();
+    }
     std::string states_csv = static_state_csv_header();
     for (const auto& s : states) states_csv += static_state_csv_row(s);
     write_atomically(path("timeseries.csv"), timeseries);
     write_atomically(path("states.csv"), states_csv);
     const auto start = std::chrono::steady_clock::now();
     checkpoint_bytes_ = write_checkpoint(path("checkpoint.bin"), to_toml(comparable(config_)),
-                                         protocol, sim.state(), timeseries, states);
+                                         protocol, sim.state(), timeseries, states,
+                                         kept_state ? &*kept_state : nullptr);
     checkpoint_seconds_ =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

@@ -26,7 +26,7 @@ public:
                        const StateAnalysis& analysis, std::uint64_t step) override;
     void save_checkpoint(Simulation& sim, const ProtocolBlock& protocol,
                          const std::string& timeseries,
-                         const std::vector<StaticState>& states) override;
+                         const std::vector<StaticState>& states, Simulation* kept) override;
     void save_summary(const RunSummary& summary, const std::vector<StaticState>& states) override;
 
     /// Fills `saved` (kind finished) and returns true when the directory holds the finished run

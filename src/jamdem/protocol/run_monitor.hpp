@@ -1,6 +1,7 @@
 #pragma once
 /// RunMonitor: execute_run's two hooks (run.hpp) as the branch polls them. After every 500th
-/// step of a dynamic ramp and after each quasistatic jump it polls the cancel hook, and when
+/// step of a dynamic ramp, at each check inside a relaxation of the branch and after each
+/// quasistatic jump it polls the cancel hook, and when
 /// asked to stop waits for the state workers and throws RunCancelled, leaving the last
 /// checkpoint. It sends a progress line at the first polled step of each phase of a ramp and at
 /// most once per 0.5 s after it (with the ETA of the dynamic branch at the speed since the last
@@ -32,6 +33,10 @@ public:
     void after_step(const Branch& branch, StateSampler& sampler, std::size_t states);
     /// After a quasistatic jump of `branch`.
     void after_jump(const Branch& branch, StateSampler& sampler, std::size_t states);
+    /// At a check inside a relaxation of `branch` (every relaxation.check_every steps).
+    void during_relaxation(const Branch& branch, StateSampler& sampler) const {
+        poll_cancel(branch, sampler);
+    }
 
 private:
     void report(const Branch& branch, const StateSampler& sampler, std::size_t states,

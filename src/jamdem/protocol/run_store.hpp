@@ -60,10 +60,11 @@ public:
                                const StateAnalysis& analysis, std::uint64_t step) = 0;
     /// A checkpoint: `sim` (after rebuilding its neighbor list, as the resumed run does on load,
     /// so that both continue with the same list and bits), the protocol's block, the time series
-    /// and the states, each file written atomically.
+    /// and the states, each file written atomically; `kept` (may be null), an earlier state the
+    /// protocol may go back to, list rebuilt alike.
     virtual void save_checkpoint(Simulation& sim, const ProtocolBlock& protocol,
                                  const std::string& timeseries,
-                                 const std::vector<StaticState>& states) = 0;
+                                 const std::vector<StaticState>& states, Simulation* kept) = 0;
     /// Marks the run finished: summary.json with `states`' branch analysis (φ_J, φ_J^c).
     virtual void save_summary(const RunSummary& summary,
                               const std::vector<StaticState>& states) = 0;
