@@ -233,7 +233,7 @@ std::optional<FireProgress> Driver::begin_relaxation() {
 
 // Inside one of the branch's relaxations, at a check: every checkpoint_every steps of the
 // relaxation a checkpoint (the cursor notes where the relaxation is), so that a relaxation
-// shorter than that runs as it would without checkpoints; then the cancel hook.
+// shorter than that runs as it would without checkpoints; then the monitor's hooks.
 void Driver::pause(const FireProgress& progress) {
     if (progress.steps >= next_relaxation_checkpoint_) {
         const std::uint64_t every = config_.output.checkpoint_every;
@@ -244,7 +244,7 @@ void Driver::pause(const FireProgress& progress) {
         cursor().relaxing = 0;
         cursor().relaxation = {};
     }
-    monitor_.during_relaxation(*branch_, sampler_);
+    monitor_.during_relaxation(*branch_, sampler_, states_.size());
 }
 
 }  // namespace

@@ -35,6 +35,12 @@ void RunMonitor::after_jump(const Branch& branch, StateSampler& sampler, std::si
     poll_cancel(branch, sampler);
 }
 
+void RunMonitor::during_relaxation(const Branch& branch, StateSampler& sampler,
+                                   std::size_t states) {
+    poll_cancel(branch, sampler);
+    if (report_ && seconds_since(last_report_) >= 0.5) report(branch, sampler, states, -1.0);
+}
+
 void RunMonitor::report(const Branch& branch, const StateSampler& sampler, std::size_t states,
                         double eta_seconds) {
     const auto now = std::chrono::steady_clock::now();

@@ -5,7 +5,8 @@
 /// asked to stop waits for the state workers and throws RunCancelled, leaving the last
 /// checkpoint. It sends a progress line at the first polled step of each phase of a ramp and at
 /// most once per 0.5 s after it (with the ETA of the dynamic branch at the speed since the last
-/// line), and after each jump (ETA unknown: the relaxations' lengths are not known in advance).
+/// line), after each jump and at most once per 0.5 s inside a relaxation (ETA unknown: the
+/// relaxations' lengths are not known in advance).
 /// Neither hook changes the run's results.
 #include <chrono>
 #include <cstddef>
@@ -34,9 +35,7 @@ public:
     /// After a quasistatic jump of `branch`.
     void after_jump(const Branch& branch, StateSampler& sampler, std::size_t states);
     /// At a check inside a relaxation of `branch` (every relaxation.check_every steps).
-    void during_relaxation(const Branch& branch, StateSampler& sampler) const {
-        poll_cancel(branch, sampler);
-    }
+    void during_relaxation(const Branch& branch, StateSampler& sampler, std::size_t states);
 
 private:
     void report(const Branch& branch, const StateSampler& sampler, std::size_t states,
