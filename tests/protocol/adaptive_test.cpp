@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "jamdem/core/error.hpp"
@@ -196,58 +197,181 @@ TEST_F(Adaptive, FinishedRunIsRecognisedFromItsKeptFiles) {
     EXPECT_THROW(execute_run(small_branch(dir, {"system.seed=3"})), InputError);
 }
 
-// Relaxations longer than output.checkpoint_every steps are checkpointed inside. A run stopped
-// at every checkpoint and resumed each time, in the compression's relaxations, inside coarse
-// trials (some then undone, back to the state the checkpoint kept) and inside fine walks, ends
-// with the states and time series of the same run uninterrupted, bit for bit, and counts the
-// same evaluations.
-TEST_F(Adaptive, StoppedInsideEveryLongRelaxationResumesBitForBit) {
-    const std::vector<std::string> options = {"protocol.coarse_delta_phi=0.01",
-                                              "output.checkpoint_every=200"};
-    const fs::path straight = root_ / "straight";
-    execute_run(small_branch(straight, options));
-    const fs::path dir = root_ / "stopped";
+// Where the checkpoints of a run stopped at each of them fell, session by session.
+struct Stops {
+    int sessions = 0;
+    int compressing = 0;  // inside a relaxation of the compression
+    int at_phi_max = 0;   // inside the relaxation at φ_max
+    int decompressing = 0;
+    int in_trials = 0;  // inside an adaptive interval's trial
+    int undone = 0;     // trials stopped inside and undone after the resume
+    int in_walks = 0;   // inside an adaptive interval's fine walk
+};
+
+// A dynamic cycle of 300 spheres (tests/data/compat/tiny.toml, decompressed to 0.70 only) whose
+// state at φ_max is relaxed by damped dynamics (41 300 steps).
+RunConfig small_dynamic_branch(const fs::path& dir, const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> overrides = {"output.directory=" + dir.string()};
+    overrides.insert(overrides.end(), extra.begin(), extra.end());
+    return parse_config(R"(
+        [system]
+        particles = 300
+        size_ratio = 0.5
+        x_small = 0.3
+        seed = 5
+        [protocol]
+        compression_rate = 1e-2
+        decompression_rate = 2e-4
+        phi_max = 0.72
+        phi_end = 0.70
+        delta_phi = 0.004
+        [relaxation]
+        method = "damped"
+        [output]
+        snapshot_every = 0
+    )", "test", overrides);
+}
+
+using MakeConfig = RunConfig (*)(const fs::path&, const std::vector<std::string>&);
+
+// Runs `dir` to its end, stopping it at the first poll after each checkpoint (`inside_only`:
+// each checkpoint inside a relaxation) and resuming it.
+Stops stop_at_every_checkpoint(MakeConfig make, const fs::path& dir,
+                               const std::vector<std::string>& options, bool inside_only) {
     const fs::path checkpoint = dir / "checkpoint.bin";
-    int sessions = 0, compressing = 0, in_trials = 0, in_walks = 0, undone = 0;
+    // Every checkpoint is a new file (written apart and renamed over the last one).
+    auto inode = [&]() -> ino_t {
+        struct stat st {};
+        return ::stat(checkpoint.c_str(), &st) == 0 ? st.st_ino : 0;
+    };
+    Stops stops;
     bool stopped_in_trial = false;
     std::uint64_t discarded = 0;  // at the last stop
-    for (;; ++sessions) {
-        ASSERT_LT(sessions, 10000);
-        const auto last = fs::exists(checkpoint) ? fs::last_write_time(checkpoint)
-                                                  : fs::file_time_type::min();
-        // Stops at the first poll after this session's first checkpoint.
-        auto stop = [&] { return fs::exists(checkpoint) && fs::last_write_time(checkpoint) != last; };
+    for (;; ++stops.sessions) {
+        if (stops.sessions >= 10000) {
+            ADD_FAILURE() << "the run did not end";
+            break;
+        }
+        const std::string origin = checkpoint.string();
+        auto cursor = [&] {
+            return read_cursor_block(
+                decode_checkpoint(read_maybe_gzipped(origin), origin).protocol, origin);
+        };
+        ino_t last = inode();
+        auto stop = [&] {
+            const ino_t now = inode();
+            if (now == last || now == 0) return false;
+            last = now;
+            return !inside_only || cursor().relaxing != 0;
+        };
         try {
-            execute_run(small_branch(dir, options), {}, stop);
+            execute_run(make(dir, options), {}, stop);
             break;
         } catch (const RunCancelled&) {
         }
-        const std::string origin = checkpoint.string();
         const Checkpoint c = decode_checkpoint(read_maybe_gzipped(origin), origin);
         const BranchCursor at = read_cursor_block(c.protocol, origin);
         EXPECT_EQ(at.in_trial != 0, c.kept.has_value());
-        // A trial stopped inside and undone after the resume: back to the state it kept.
-        undone += stopped_in_trial && at.discarded_evaluations > discarded;
+        stops.undone += stopped_in_trial && at.discarded_evaluations > discarded;
         stopped_in_trial = at.in_trial != 0;
         discarded = at.discarded_evaluations;
         if (at.relaxing == 0) continue;
         EXPECT_GT(at.relaxation.steps, 0u);
-        compressing += at.phase == BranchPhase::compress;
-        in_trials += at.in_trial != 0;
-        in_walks += at.fine_until != 0;
+        stops.compressing += at.phase == BranchPhase::compress;
+        stops.at_phi_max += at.phase == BranchPhase::relax_max;
+        stops.decompressing += at.phase == BranchPhase::decompress;
+        stops.in_trials += at.in_trial != 0;
+        stops.in_walks += at.fine_until != 0;
     }
-    std::printf("%d sessions; inside relaxations: %d compressing, %d in trials (%d undone after "
-                "the resume), %d in fine walks\n",
-                sessions, compressing, in_trials, undone, in_walks);
-    EXPECT_GT(compressing, 0);
-    EXPECT_GT(in_trials, 0);
-    EXPECT_GT(undone, 0);
-    EXPECT_GT(in_walks, 0);
-    EXPECT_EQ(read(dir / "states.csv"), read(straight / "states.csv"));
-    EXPECT_EQ(read(dir / "timeseries.csv"), read(straight / "timeseries.csv"));
-    const nlohmann::json a = summary(dir), u = summary(straight);
+    std::printf("%d sessions; inside relaxations: %d compressing, %d at phi_max, %d "
+                "decompressing, of which %d in trials (%d undone after the resume) and %d in "
+                "fine walks\n",
+                stops.sessions, stops.compressing, stops.at_phi_max, stops.decompressing,
+                stops.in_trials, stops.undone, stops.in_walks);
+    return stops;
+}
+
+// The run of `options` stopped at every checkpoint ends with the states, time series and
+// evaluations of the same run uninterrupted, bit for bit.
+Stops expect_stopped_run_as_uninterrupted(const fs::path& root,
+                                          const std::vector<std::string>& options,
+                                          MakeConfig make = small_branch,
+                                          bool inside_only = false) {
+    execute_run(make(root / "straight", options));
+    const Stops stops = stop_at_every_checkpoint(make, root / "stopped", options, inside_only);
+    EXPECT_EQ(read(root / "stopped" / "states.csv"), read(root / "straight" / "states.csv"));
+    EXPECT_EQ(read(root / "stopped" / "timeseries.csv"),
+              read(root / "straight" / "timeseries.csv"));
+    const nlohmann::json a = summary(root / "stopped"), u = summary(root / "straight");
     EXPECT_EQ(a["steps"], u["steps"]);
     EXPECT_EQ(a["force_evaluations"], u["force_evaluations"]);
+    return stops;
+}
+
+// Relaxations longer than output.checkpoint_every steps are checkpointed inside. Stopped at
+// every checkpoint, in the compression's relaxations, inside coarse trials (some then undone,
+// back to the state the checkpoint kept) and inside fine walks, an adaptive run resumes each
+// time and ends as it does uninterrupted.
+TEST_F(Adaptive, StoppedInsideEveryLongRelaxationResumesBitForBit) {
+    const Stops stops = expect_stopped_run_as_uninterrupted(
+        root_ / "adaptive_stops",
+        {"protocol.coarse_delta_phi=0.01", "output.checkpoint_every=200"});
+    EXPECT_GT(stops.compressing, 0);
+    EXPECT_GT(stops.in_trials, 0);
+    EXPECT_GT(stops.undone, 0);
+    EXPECT_GT(stops.in_walks, 0);
+}
+
+// So does a uniform branch with the relaxation at φ_max (a looser way up), and a dynamic cycle
+// stopped inside its damped relaxation at φ_max.
+TEST_F(Adaptive, StoppedInsideUniformAndDampedRelaxationsResumesBitForBit) {
+    const Stops fire = expect_stopped_run_as_uninterrupted(
+        root_ / "uniform_stops",
+        {"protocol.compression_force_ratio=0.01", "output.checkpoint_every=200"});
+    EXPECT_GT(fire.compressing, 0);
+    EXPECT_GT(fire.at_phi_max, 0);
+    EXPECT_GT(fire.decompressing, 0);
+    const Stops damped = expect_stopped_run_as_uninterrupted(
+        root_ / "damped_stops", {"output.checkpoint_every=10000"}, small_dynamic_branch, true);
+    EXPECT_EQ(damped.at_phi_max, 4);  // at 10 000, …, 40 000 of its 41 300 steps
+}
+
+// A checkpoint whose branch cursor names no place the branch can be in (a corrupt block) is
+// refused with a one-line InputError before anything runs.
+TEST_F(Adaptive, CheckpointWithAnImpossibleCursorIsRefused) {
+    const fs::path dir = root_ / "impossible";
+    const std::vector<std::string> options = {"protocol.coarse_delta_phi=0.01",
+                                              "output.checkpoint_every=200"};
+    const fs::path checkpoint = dir / "checkpoint.bin";
+    const std::string origin = checkpoint.string();
+    auto cursor_of = [&] {
+        return read_cursor_block(
+            decode_checkpoint(read_maybe_gzipped(origin), origin).protocol, origin);
+    };
+    // Stops inside the first relaxation of a fine walk that is checkpointed.
+    auto in_walk = [&] { return fs::exists(checkpoint) && cursor_of().fine_until != 0; };
+    EXPECT_THROW(execute_run(small_branch(dir, options), {}, in_walk), RunCancelled);
+    const Checkpoint saved = decode_checkpoint(read_maybe_gzipped(origin), origin);
+    const BranchCursor good = read_cursor_block(saved.protocol, origin);
+    ASSERT_NE(good.fine_until, 0u);
+    auto corrupt = [&](auto&& change) {
+        BranchCursor bad = good;
+        change(bad);
+        write_checkpoint(origin, saved.config, cursor_block(bad), saved.simulation,
+                         saved.timeseries, saved.states, nullptr);
+        try {
+            execute_run(small_branch(dir, options));
+            ADD_FAILURE() << "an impossible cursor was resumed";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("checkpoint.bin: truncated or corrupt"),
+                      std::string::npos)
+                << e.what();
+        }
+    };
+    corrupt([](BranchCursor& c) { c.fine_until = 1000000; });  // beyond the grid
+    corrupt([](BranchCursor& c) { c.phase = static_cast<BranchPhase>(7); });
+    corrupt([](BranchCursor& c) { c.relaxation.steps = 1u << 30; });  // beyond max_steps
+    corrupt([](BranchCursor& c) { c.in_trial = 1; });  // a trial without its kept state
 }
 
 // A checkpoint of an older format is refused with a message naming the formats.

@@ -35,8 +35,9 @@ struct FireProgress {
 };
 
 /// Called at every convergence check that does not end the minimisation, before the next step.
-/// It may rebuild the team's neighbor list (a checkpoint does); the minimisation then
-/// recomputes the forces from the new list, as a minimisation resumed there does.
+/// A state saved there continues bit for bit only if the list was rebuilt right before saving
+/// (a checkpoint does): the minimisation then recomputes the forces from the new list, as one
+/// resumed from that state does after building its list on load.
 using FirePause = std::function<void(const FireProgress&)>;
 
 class FireMinimizer {

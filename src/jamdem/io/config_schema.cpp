@@ -238,7 +238,8 @@ std::vector<Key> make_schema() {
     out.integer("timeseries_every", &OutputConfig::timeseries_every, 1, kMaxSteps, "",
                 "steps between time-series rows");
     out.integer("checkpoint_every", &OutputConfig::checkpoint_every, 1, kMaxSteps, "",
-                "steps between checkpoints (also at phase ends and every this many steps of one relaxation)");
+                "steps between checkpoints (also at phase ends and every this many steps of "
+                "one relaxation)");
     out.integer("snapshot_every", &OutputConfig::snapshot_every, 0, kMaxCount, "",
                 "every k-th static state gets a dump and a VTK file (0: none)");
     out.choice("snapshot_format", &OutputConfig::snapshot_format,

@@ -37,8 +37,6 @@ public:
     const BranchCursor& cursor() const { return cursor_; }
     const std::string& timeseries() const { return timeseries_; }
 
-    /// Counts `steps` force evaluations of every particle in the current phase.
-    void count_steps(std::uint64_t steps);
     /// Begins decompression segment `segment`; false when its end would fall below φ_end.
     bool begin_segment(std::uint64_t segment);
     /// The rest of the current dynamic ramp, step by step; `after_step` after each.
@@ -65,6 +63,9 @@ public:
     Simulation* trial_origin() { return trial_origin_ ? &*trial_origin_ : nullptr; }
 
 private:
+    /// Counts `steps` force evaluations of every particle in the current phase.
+    void count_steps(std::uint64_t steps);
+
     const RunConfig& config_;
     const ResolvedRun& resolved_;
     Simulation sim_;

@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "jamdem/core/error.hpp"
+
 namespace jamdem {
 
 namespace {
@@ -61,6 +63,27 @@ std::vector<std::pair<std::string, std::uint64_t>> force_evaluations(const Branc
             {"relaxation_at_phi_max", cursor.relaxation_evaluations},
             {"decompression", cursor.decompression_evaluations},
             {"discarded", cursor.discarded_evaluations}};
+}
+
+void check_cursor(const BranchCursor& cursor, const ProtocolConfig& protocol,
+                  std::uint64_t max_steps, const std::string& origin) {
+    const bool quasistatic = protocol.kind == ProtocolKind::quasistatic;
+    const bool adaptive = quasistatic && protocol.coarse_delta_phi > 0.0;
+    const bool decompressing = cursor.phase == BranchPhase::decompress;
+    const bool relaxation_here =
+        cursor.phase == BranchPhase::relax_max ||
+        (quasistatic && (cursor.phase == BranchPhase::compress || decompressing));
+    bool valid = static_cast<std::uint32_t>(cursor.phase) <=
+                 static_cast<std::uint32_t>(BranchPhase::done);
+    valid = valid && cursor.relaxing <= 1 && cursor.in_trial <= 1;
+    valid = valid && (cursor.relaxing == 0 ||
+                      (relaxation_here && cursor.relaxation.steps <= max_steps));
+    valid = valid && (cursor.in_trial == 0 || (adaptive && decompressing && cursor.relaxing != 0));
+    valid = valid && (cursor.fine_until == 0 ||
+                      (adaptive && decompressing && cursor.in_trial == 0 &&
+                       cursor.segment < cursor.fine_until &&
+                       cursor.fine_until <= last_grid_index(protocol)));
+    if (!valid) throw InputError(origin + ": truncated or corrupt; delete it to start afresh");
 }
 
 ProtocolBlock cursor_block(const BranchCursor& cursor) {

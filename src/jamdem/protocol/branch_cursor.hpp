@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include "jamdem/config/run_config.hpp"
+#include "jamdem/dynamics/fire.hpp"
 #include "jamdem/protocol/checkpoint.hpp"
 #include "jamdem/protocol/schedule.hpp"
 
@@ -42,13 +44,13 @@ struct BranchCursor {
     double compression_seconds = 0.0;
     double relaxation_seconds = 0.0;  // at φ_max
     double decompression_seconds = 0.0;
-    // A checkpoint inside a quasistatic relaxation: the branch is at its jump's φ already, and
-    // `relaxation` is where the relaxation was.
+    // A checkpoint inside a relaxation of the branch (a quasistatic jump's, the branch at its φ
+    // already, or the one at φ_max): `relaxation` is where it was.
     std::uint32_t relaxing = 0;
     // Adaptive decompression: inside a coarse interval's trial (the checkpoint keeps the state it
     // began from), with the time series' length and the decompression evaluations there.
     std::uint32_t in_trial = 0;
-    FireProgress relaxation;
+    FireProgress relaxation;  // (damped relaxations: the steps alone)
     std::uint64_t trial_series_length = 0;
     std::uint64_t trial_evaluations = 0;
     // Adaptive decompression: the last grid index of the interval being walked at delta_phi
@@ -60,7 +62,15 @@ struct BranchCursor {
     /// Adds `seconds` to the wall time of the current phase (the decompression's once done).
     void add_seconds(double seconds);
 };
+// The layout is the block's: a change of either struct is a new version.
+static_assert(std::is_trivially_copyable_v<FireProgress> && sizeof(FireProgress) == 32);
 static_assert(std::is_trivially_copyable_v<BranchCursor> && sizeof(BranchCursor) == 184);
+
+/// Throws InputError naming `origin` unless `cursor` is a place the branch of `protocol` can be
+/// in: a known phase, a relaxation or adaptive interval only where there are some, within the
+/// grid and the step limit (a corrupt block read from a checkpoint).
+void check_cursor(const BranchCursor& cursor, const ProtocolConfig& protocol,
+                  std::uint64_t max_steps, const std::string& origin);
 
 /// summary.json's force evaluations by phase, in its order.
 std::vector<std::pair<std::string, std::uint64_t>> force_evaluations(const BranchCursor& cursor);

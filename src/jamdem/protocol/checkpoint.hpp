@@ -11,9 +11,10 @@
 /// Format 4: "JAMDCK4", the run's config (TOML), the block (name, version, bytes), step count,
 /// strain rate, solid volume, box, the particle arrays, timeseries.csv's text, the states, then
 /// a count (0 or 1) and that many kept states (step count, strain rate, solid volume, box, the
-/// particle arrays). Format 3 is format 4 without the kept states. Format 2 (jamdem before the protocol block) held the decompression branch's cursor as its
-/// 88 raw bytes in the block's place; it is read as that protocol's block version 1, which has
-/// the same bytes. Same machine and build only (io/binary.hpp): for resuming, not archiving.
+/// particle arrays). Format 3 is format 4 without the kept states. Format 2 (jamdem before the
+/// protocol block) held the decompression branch's cursor as its 88 raw bytes in the block's
+/// place; it is read as that protocol's block version 1, which has the same bytes. Same machine
+/// and build only (io/binary.hpp): for resuming, not archiving.
 #include <cstdint>
 #include <cstring>
 #include <optional>

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -157,15 +158,17 @@ void Driver::start(const SavedRun& saved) {
     const SimulationParams params = simulation_params(config_, resolved_);
     if (saved.kind == SavedRun::Kind::checkpoint) {
         const Checkpoint& c = saved.checkpoint;
-        std::optional<Simulation> trial_origin;
-        if (c.kept) trial_origin.emplace(*c.kept, resolved_.model, params);
         BranchCursor at = read_cursor_block(c.protocol, saved.origin);
+        check_cursor(at, pc_, std::max(config_.relaxation.max_steps, pc_.compression_max_steps),
+                     saved.origin);
         if ((at.in_trial != 0) != c.kept.has_value()) {
             throw InputError(saved.origin + ": truncated or corrupt; delete it to start afresh");
         }
         if (at.relaxing != 0) resume_ = at.relaxation;
         at.relaxing = 0;
         at.relaxation = {};
+        std::optional<Simulation> trial_origin;
+        if (c.kept) trial_origin.emplace(*c.kept, resolved_.model, params);
         branch_.emplace(config_, resolved_, Simulation(c.simulation, resolved_.model, params), at,
                         c.timeseries, std::move(trial_origin));
         states_ = c.states;

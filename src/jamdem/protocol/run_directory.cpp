@@ -107,16 +107,21 @@ void RunDirectory::read_checkpoint(SavedRun& saved) const {
             "config.toml); use another directory or the same configuration to resume",
             dir_.string()));
     }
-    // Lengths were checked against the bytes; the arrays must also describe this run's particles.
-    const Particles& p = saved.checkpoint.simulation.particles;
+    // Lengths were checked against the bytes; the arrays must also describe this run's particles,
+    // in the simulation's state and in the one the protocol kept.
     const std::size_t n = resolved_.particles();
-    bool consistent = p.position.size() == n;
-    for (std::size_t size : {p.velocity.size(), p.force.size(), p.radius.size(),
-                             p.inv_mass.size(), p.species.size(), p.tag.size()}) {
-        consistent = consistent && size == n;
-    }
-    for (Species s : p.species) consistent = consistent && s < resolved_.species_mass.size();
-    if (!consistent) {
+    auto describes_run = [&](const SimulationState& state) {
+        const Particles& p = state.particles;
+        bool consistent = p.position.size() == n;
+        for (std::size_t size : {p.velocity.size(), p.force.size(), p.radius.size(),
+                                 p.inv_mass.size(), p.species.size(), p.tag.size()}) {
+            consistent = consistent && size == n;
+        }
+        for (Species s : p.species) consistent = consistent && s < resolved_.species_mass.size();
+        return consistent;
+    };
+    const Checkpoint& c = saved.checkpoint;
+    if (!describes_run(c.simulation) || (c.kept && !describes_run(*c.kept))) {
         throw InputError(saved.origin + ": truncated or corrupt; delete it to start the run afresh");
     }
 }
