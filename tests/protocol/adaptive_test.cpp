@@ -28,10 +28,15 @@ namespace fs = std::filesystem;
 // N = 400 at δ = 0.5, X_S = 0.3, minimised every Δφ = 0.002 from 0.72 to 0.62: a branch with
 // a jump of n_L and n_S at φ_J ≈ 0.66 in a few seconds. No checkpoint inside the branch (each
 // one rebuilds the neighbour list, so that uniform and adaptive runs would differ in bits).
-RunConfig small_branch(const fs::path& dir, const std::vector<std::string>& extra = {}) {
+// The run of TOML `text` in `dir`, with the `extra` overrides.
+RunConfig test_run(const char* text, const fs::path& dir, const std::vector<std::string>& extra) {
     std::vector<std::string> overrides = {"output.directory=" + dir.string()};
     overrides.insert(overrides.end(), extra.begin(), extra.end());
-    return parse_config(R"(
+    return parse_config(text, "test", overrides);
+}
+
+RunConfig small_branch(const fs::path& dir, const std::vector<std::string>& extra = {}) {
+    return test_run(R"(
         [system]
         particles = 400
         size_ratio = 0.5
@@ -46,7 +51,7 @@ RunConfig small_branch(const fs::path& dir, const std::vector<std::string>& extr
         [output]
         snapshot_every = 0
         checkpoint_every = 1000000000
-    )", "test", overrides);
+    )", dir, extra);
 }
 
 std::string read(const fs::path& path) {
@@ -211,9 +216,7 @@ struct Stops {
 // A dynamic cycle of 300 spheres (tests/data/compat/tiny.toml, decompressed to 0.70 only) whose
 // state at φ_max is relaxed by damped dynamics (41 300 steps).
 RunConfig small_dynamic_branch(const fs::path& dir, const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> overrides = {"output.directory=" + dir.string()};
-    overrides.insert(overrides.end(), extra.begin(), extra.end());
-    return parse_config(R"(
+    return test_run(R"(
         [system]
         particles = 300
         size_ratio = 0.5
@@ -229,7 +232,7 @@ RunConfig small_dynamic_branch(const fs::path& dir, const std::vector<std::strin
         method = "damped"
         [output]
         snapshot_every = 0
-    )", "test", overrides);
+    )", dir, extra);
 }
 
 using MakeConfig = RunConfig (*)(const fs::path&, const std::vector<std::string>&);
