@@ -17,13 +17,6 @@ constexpr std::uint64_t kDelay = 20;   // N_delay: steps before dt may grow
 constexpr double kMaxStepFactor = 10.0;   // dt_max / dt_0
 constexpr double kMinStepFactor = 0.02;   // dt_min / dt_0
 
-// The step's FIRE parameters: time step, mixing, steps since the power was last negative.
-struct FireState {
-    double dt;
-    double alpha;
-    std::uint64_t positive;
-};
-
 // A particle's velocity after the kick v += F dt / m_FIRE.
 inline Vec3 kicked(Vec3 v, const Vec3& force, double dt, double inverse_inertia) {
     v += force * (dt * inverse_inertia);
@@ -56,9 +49,8 @@ MinimizeResult FireMinimizer::minimize(ParticleTeam& team, const ContactModel& e
     const double dt0 = md_time_step * std::sqrt(largest / smallest);
     const double dt_max = kMaxStepFactor * dt0;
     const double dt_min = kMinStepFactor * dt0;
-    double dt = resume ? resume->dt : dt0;
-    double alpha = resume ? resume->alpha : kAlphaStart;
-    std::uint64_t positive = resume ? resume->positive : 0;
+    // Where the minimisation is between two steps; a pause is given it, a resume starts from it.
+    FireProgress at = resume ? *resume : FireProgress{0, dt0, kAlphaStart, 0};
 
     if (!resume) {
         for (auto& v : particles.velocity) v = {};
@@ -70,12 +62,11 @@ MinimizeResult FireMinimizer::minimize(ParticleTeam& team, const ContactModel& e
     // not depend on the thread count (each thread fills the entries of its own slabs).
     std::vector<double> power_by_slab, f2_by_slab, downhill_v2_by_slab, uphill_v2_by_slab;
     MinimizeResult result;
-    result.steps = resume ? resume->steps : 0;
     // A resumed minimisation made its check at this step before it was paused.
     bool checked = resume != nullptr;
     for (;;) {
         if (!checked &&
-            (result.steps % settings.check_every == 0 || result.steps >= settings.max_steps)) {
+            (at.steps % settings.check_every == 0 || at.steps >= settings.max_steps)) {
             const ForceTotals t =
                 measure_contacts(elastic, team.box(), team.neighbors().pairs(), particles);
             double net2 = 0.0;
@@ -90,10 +81,10 @@ MinimizeResult FireMinimizer::minimize(ParticleTeam& team, const ContactModel& e
                                       settings.force_ratio * t.force_sum /
                                           static_cast<double>(t.contacts);
             result.converged = unjammed || balanced;
-            if (result.converged || result.steps >= settings.max_steps) break;
+            if (result.converged || at.steps >= settings.max_steps) break;
             if (pause) {
                 const std::size_t rebuilds = team.neighbors().rebuild_count();
-                pause({result.steps, dt, alpha, positive});
+                pause(at);
                 if (team.neighbors().rebuild_count() != rebuilds) {
                     set_inertia();
                     team.compute_forces(elastic, 0.0, 0.0);
@@ -110,14 +101,14 @@ MinimizeResult FireMinimizer::minimize(ParticleTeam& team, const ContactModel& e
         // The FIRE state after this step for either sign of the power F·v, known before it is:
         // the first sweep sums |v|² after the kick for both, so that one more sweep does the
         // kick, the steering and the drift together.
-        FireState if_downhill{dt, alpha, positive + 1};
+        FireProgress if_downhill{at.steps + 1, at.dt, at.alpha, at.positive + 1};
         if (if_downhill.positive > kDelay) {
-            if_downhill.dt = std::min(dt * kIncrease, dt_max);
+            if_downhill.dt = std::min(at.dt * kIncrease, dt_max);
             if_downhill.alpha *= kAlphaShrink;
         }
-        FireState if_uphill{dt, alpha, 0};
-        if (result.steps >= kDelay) {
-            if_uphill.dt = std::max(dt * kDecrease, dt_min);
+        FireProgress if_uphill{at.steps + 1, at.dt, at.alpha, 0};
+        if (at.steps >= kDelay) {
+            if_uphill.dt = std::max(at.dt * kDecrease, dt_min);
             if_uphill.alpha = kAlphaStart;
         }
         bool uphill = false;
@@ -157,7 +148,7 @@ MinimizeResult FireMinimizer::minimize(ParticleTeam& team, const ContactModel& e
             team.barrier();
             // Every thread takes the same decision from the same sums.
             const bool up = !(total(power_by_slab) > 0.0);
-            const FireState& next = up ? if_uphill : if_downhill;
+            const FireProgress& next = up ? if_uphill : if_downhill;
             const double v2 = total(up ? uphill_v2_by_slab : downhill_v2_by_slab);
             const double f2 = total(f2_by_slab);
             // Steer the velocity towards the force: v ← (1 − α) v + α |v| F̂; uphill, first
@@ -184,13 +175,10 @@ MinimizeResult FireMinimizer::minimize(ParticleTeam& team, const ContactModel& e
             force_pass(kernel, schedule, lane.share);
         });
         if (team.neighbors().rebuild_count() != rebuilds) set_inertia();  // a rebuild re-sorts
-        const FireState& next = uphill ? if_uphill : if_downhill;
-        dt = next.dt;
-        alpha = next.alpha;
-        positive = next.positive;
-        ++result.steps;
+        at = uphill ? if_uphill : if_downhill;
     }
     for (auto& v : particles.velocity) v = {};
+    result.steps = at.steps;
     return result;
 }
 
